@@ -221,6 +221,13 @@ struct RowScratch {
     std::vector<float> view, flag;  ///< 0 or 1: floats, so every mask of the loop is a float compare's
     std::vector<float> ndl, cs;  ///< per light, `capacity` floats each
     std::vector<float> band_depth;  ///< the depth buffer of the band being scanned (stays in cache)
+    /// The weight planes of the band's drawn triangles, set up when a pixel first shows one
+    /// (slot: the chunk's offset plus the place in its bin), and which slots are set up.
+    std::vector<WeightPlanes> planes;
+    std::vector<std::uint8_t> planes_ready;
+    std::vector<std::uint32_t> chunk_offset;
+    int planes_band = -1;           ///< the band `planes` belongs to
+    const void* planes_frame = nullptr;
     int capacity = 0;
     int light_capacity = 0;
 
@@ -529,11 +536,13 @@ WeightPlanes weight_planes(const std::array<glm::vec2, 3>& p, const std::array<f
     return w;
 }
 
-/// The corners of a triangle on the grid as the floats snap() makes (exact: a power of two).
+/// The corners of a triangle on the grid as the floats snap() makes: g / 2^bits, which the
+/// product with 2^-bits gives exactly (both are exact scalings by a power of two).
 std::array<glm::vec2, 3> grid_corners(const std::int32_t (&x)[3], const std::int32_t (&y)[3], float scale) {
-    return {glm::vec2(static_cast<float>(x[0]) / scale, static_cast<float>(y[0]) / scale),
-            glm::vec2(static_cast<float>(x[1]) / scale, static_cast<float>(y[1]) / scale),
-            glm::vec2(static_cast<float>(x[2]) / scale, static_cast<float>(y[2]) / scale)};
+    const float inv = 1.0f / scale;
+    return {glm::vec2(static_cast<float>(x[0]) * inv, static_cast<float>(y[0]) * inv),
+            glm::vec2(static_cast<float>(x[1]) * inv, static_cast<float>(y[1]) * inv),
+            glm::vec2(static_cast<float>(x[2]) * inv, static_cast<float>(y[2]) * inv)};
 }
 
 /// Twice the signed area on the grid: signed_double_area() of the snapped corners, exact
@@ -559,8 +568,8 @@ glm::dvec2 first_corner(const DrawnTri& t, const Chunk& chunk, int bits) {
         const WeightPlanes& w = chunk.slow[static_cast<std::size_t>(t.how)].planes;
         return {w.p0x, w.p0y};
     }
-    const float scale = static_cast<float>(1 << bits);
-    return {static_cast<double>(static_cast<float>(t.x[0]) / scale), static_cast<double>(static_cast<float>(t.y[0]) / scale)};
+    const double inv = 1.0 / static_cast<double>(1 << bits);  // exact: a power of two
+    return {static_cast<double>(t.x[0]) * inv, static_cast<double>(t.y[0]) * inv};
 }
 
 /// The three edge functions of a triangle on the doubled grid, where pixel centres are
@@ -733,6 +742,46 @@ void slow_triangle(const TriangleJob& job, int object, int t, Chunk& chunk, Edge
     }
 }
 
+/// What the cull pass says of a triangle.
+enum TriangleClass : std::int32_t {
+    survives = 0, degenerate_area = 1, scene_culled = 2, back_culled = 3, box_empty = 4, needs_slow_path = 5,
+};
+
+/// The cull tests of `n` triangles at once (vectorised: gathers of their corners), in the
+/// order the scalar path applies them: off the fixed-point path, zero area, culled by the
+/// scene, a back face of a closed mesh, a box that holds no pixel centre.
+MOTOR_VECTOR_CLONES void classify_triangles(const ObjectFrame::ScreenPoint* __restrict screen,
+                                            const std::array<int, 3>* __restrict corners, int n, int bits, int width,
+                                            int height, std::int32_t scene_cull, std::int32_t cull_back,
+                                            std::int32_t back_positive, std::int32_t cull_small,
+                                            std::int32_t* __restrict out) {
+    const std::int32_t S = 1 << bits, shift = bits + 1;
+#pragma omp simd
+    for (int i = 0; i < n; ++i) {
+        const int i0 = corners[i][0], i1 = corners[i][1], i2 = corners[i][2];
+        const std::int32_t ax = screen[i0].gx, ay = screen[i0].gy, bx = screen[i1].gx, by = screen[i1].gy;
+        const std::int32_t cx = screen[i2].gx, cy = screen[i2].gy;
+        const std::int32_t all_fast = (screen[i0].fast + screen[i1].fast + screen[i2].fast) == 3 * fast_vertex;
+        const std::int64_t area = std::int64_t(bx - ax) * (cy - ay) - std::int64_t(cx - ax) * (by - ay);
+        const std::int32_t positive = area > 0, zero = area == 0;
+        // grid_first_centre() of the box's corners.
+        const std::int32_t x_min = std::min(std::min(ax, bx), cx), x_max = std::max(std::max(ax, bx), cx);
+        const std::int32_t y_min = std::min(std::min(ay, by), cy), y_max = std::max(std::max(ay, by), cy);
+        const std::int32_t c0 = std::clamp((2 * x_min + S - 1) >> shift, 0, width);
+        const std::int32_t c1 = std::clamp((2 * x_max + S - 1) >> shift, 0, width);
+        const std::int32_t r0 = std::clamp((2 * y_min + S - 1) >> shift, 0, height);
+        const std::int32_t r1 = std::clamp((2 * y_max + S - 1) >> shift, 0, height);
+        const std::int32_t empty = (c0 >= c1) | (r0 >= r1);
+        std::int32_t k = survives;
+        k = (cull_small & empty) ? box_empty : k;
+        k = (cull_back & (positive == back_positive)) ? back_culled : k;
+        k = (scene_cull & positive) ? scene_culled : k;
+        k = zero ? degenerate_area : k;
+        k = all_fast ? k : needs_slow_path;
+        out[i] = k;
+    }
+}
+
 /// Culls and sets up the triangles of one chunk, in order, and bins them to bands.
 void triangle_stage(const TriangleJob& job, Chunk& chunk) {
     chunk.slow.clear();
@@ -763,40 +812,46 @@ void triangle_stage(const TriangleJob& job, Chunk& chunk) {
         const bool cull_back = of.cull_back;
         const bool back_positive = of.back_is_positive;
         const ObjectFrame::ScreenPoint* screen = of.screen.data();
+        constexpr long long block = 1024;
+        std::array<std::int32_t, block> classes;
         for (long long g = begin; g < end; ++g) {
             const int t = static_cast<int>(g - first);
+            const long long in_block = (g - begin) % block;
+            if (in_block == 0)
+                classify_triangles(screen, fm.positions.data() + t, static_cast<int>(std::min(block, end - g)), bits,
+                                   job.width, job.height, scene_cull, cull_back, back_positive, job.fast.cull_small,
+                                   classes.data());
+            switch (classes[static_cast<std::size_t>(in_block)]) {
+                case survives:
+                    break;
+                case degenerate_area:
+                    ++chunk.stats.degenerate;
+                    continue;
+                case scene_culled:
+                    ++chunk.stats.culled;
+                    continue;
+                case back_culled:
+                    ++chunk.stats.culled;
+                    ++chunk.counts.culled_back;
+                    continue;
+                case box_empty:
+                    ++chunk.counts.culled_small;
+                    continue;
+                default:
+                    slow_triangle(job, static_cast<int>(o), t, chunk, edges);
+                    continue;
+            }
             const std::array<int, 3>& ix = fm.positions[static_cast<std::size_t>(t)];
             const ObjectFrame::ScreenPoint& a = screen[ix[0]];
             const ObjectFrame::ScreenPoint& b = screen[ix[1]];
             const ObjectFrame::ScreenPoint& c = screen[ix[2]];
-            if (a.fast + b.fast + c.fast != 3 * fast_vertex) {
-                slow_triangle(job, static_cast<int>(o), t, chunk, edges);
-                continue;
-            }
             const std::int32_t xs[3] = {a.gx, b.gx, c.gx}, ys[3] = {a.gy, b.gy, c.gy};
             const std::int64_t area = grid_area(xs, ys);
-            if (area == 0) {
-                ++chunk.stats.degenerate;
-                continue;
-            }
-            if (scene_cull && area > 0) {
-                ++chunk.stats.culled;
-                continue;
-            }
-            if (cull_back && (area > 0) == back_positive) {
-                ++chunk.stats.culled;
-                ++chunk.counts.culled_back;
-                continue;
-            }
             const int c0 = grid_first_centre(std::min({xs[0], xs[1], xs[2]}), bits, 0, job.width);
             const int c1 = grid_first_centre(std::max({xs[0], xs[1], xs[2]}), bits, 0, job.width);
             const int r0 = grid_first_centre(std::min({ys[0], ys[1], ys[2]}), bits, 0, job.height);
             const int r1 = grid_first_centre(std::max({ys[0], ys[1], ys[2]}), bits, 0, job.height);
             const int columns = c1 - c0, rows = r1 - r0;
-            if ((columns <= 0 || rows <= 0) && job.fast.cull_small) {
-                ++chunk.counts.culled_small;
-                continue;
-            }
             std::int32_t how = edge_walk;
             std::uint32_t mask = 0;
             if (columns > 0 && rows > 0 && columns <= 8 && columns * rows <= 32) {
@@ -1180,6 +1235,19 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int band, int y, 
     const bool textured_object = so.texture != nullptr;
     const Mesh& mesh = so.object->mesh;
     const ObjectFrame& of = *so.frame;
+    if (s.planes_band != band || s.planes_frame != &F) {
+        // A new band: its triangles' slots, none set up yet.
+        s.planes_band = band;
+        s.planes_frame = &F;
+        s.chunk_offset.resize(F.chunks.size());
+        std::size_t slots = 0;
+        for (std::size_t c = 0; c < F.chunks.size(); ++c) {
+            s.chunk_offset[c] = static_cast<std::uint32_t>(slots);
+            slots += F.chunks[c].bins[static_cast<std::size_t>(band)].size();
+        }
+        if (s.planes.size() < slots) s.planes.resize(slots);
+        s.planes_ready.assign(slots, 0);
+    }
     for (int i = 0; i < n;) {
         const std::int32_t id = ids[i];
         const int xb = xbs[i];
@@ -1187,7 +1255,13 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int band, int y, 
         while (end < n && ids[end] == id && xbs[end] == xb) ++end;
         const Chunk& chunk = F.chunk_of(id);
         const DrawnTri& t = F.drawn(band, id);
-        const RunWeights w(planes_of(t, chunk, F.bits, job.perspective), y, xb, job.perspective);
+        const std::size_t slot = s.chunk_offset[static_cast<std::size_t>(id >> FastFrameData::chunk_shift)] +
+                                 static_cast<std::size_t>(id & FastFrameData::local_mask);
+        if (!s.planes_ready[slot]) {
+            s.planes[slot] = planes_of(t, chunk, F.bits, job.perspective);
+            s.planes_ready[slot] = 1;
+        }
+        const RunWeights w(s.planes[slot], y, xb, job.perspective);
         const Triangle* tri = (textured_object || Mode == ShadingMode::gouraud)
                                   ? &mesh.triangles[static_cast<std::size_t>(t.triangle)]
                                   : nullptr;
@@ -1285,6 +1359,23 @@ void shade_list(const ShadeJob& job, const ShadeObject& so, int band, int y, int
     }
 }
 
+/// Fills `n` colours with the background: a black one as bytes (memset), any other from a
+/// 16-pixel pattern, block by block — not one 12-byte store a pixel.
+void fill_background(glm::vec3* out, int n, const glm::vec3& background) {
+    if (n <= 0) return;
+    if (std::bit_cast<std::uint32_t>(background.x) == 0 && std::bit_cast<std::uint32_t>(background.y) == 0 &&
+        std::bit_cast<std::uint32_t>(background.z) == 0) {
+        std::memset(static_cast<void*>(out), 0, static_cast<std::size_t>(n) * sizeof(glm::vec3));
+        return;
+    }
+    constexpr int block = 16;
+    std::array<glm::vec3, block> pattern;
+    pattern.fill(background);
+    int i = 0;
+    for (; i + block <= n; i += block) std::memcpy(static_cast<void*>(out + i), pattern.data(), sizeof pattern);
+    for (; i < n; ++i) out[i] = background;
+}
+
 /// Shades the covered pixels of one row from the visibility buffer; the rest get the
 /// background.
 void shade_row(const ShadeJob& job, const std::vector<ShadeObject>& objects, int y, const glm::vec3& background,
@@ -1295,8 +1386,8 @@ void shade_row(const ShadeJob& job, const std::vector<ShadeObject>& objects, int
     const std::int32_t* vis = F.vis.data() + row;
     const std::uint16_t* sx = F.span_x.data() + row;
     const int lo = F.row_lo[static_cast<std::size_t>(y)], hi = std::max(lo, F.row_hi[static_cast<std::size_t>(y)]);
-    std::fill(out, out + lo, background);
-    std::fill(out + hi, out + F.width, background);
+    fill_background(out, lo, background);
+    fill_background(out + hi, F.width - hi, background);
     int n = 0;
     for (int x = lo; x < hi; ++x) {
         const std::int32_t id = vis[x];
@@ -1611,8 +1702,10 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
     target.depth.resize(pixels);
     target.color.resize(pixels);
     F.scratch.resize(static_cast<std::size_t>(threads));
-    for (RowScratch& s : F.scratch)
+    for (RowScratch& s : F.scratch) {
         s.reserve(target.width, static_cast<int>(scene.lighting.lights.size()), F.band_rows);
+        s.planes_band = -1;  // a new frame: no plane is set up
+    }
     F.row_lo.assign(static_cast<std::size_t>(target.height), 0);
     F.row_hi.assign(static_cast<std::size_t>(target.height), 0);
     F.band_pixels.assign(static_cast<std::size_t>(F.bands), 0);
@@ -1648,7 +1741,7 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
         long long slow = 0;
 #pragma omp parallel num_threads(threads)
         {
-#pragma omp for schedule(static) reduction(+ : slow) nowait
+#pragma omp for schedule(dynamic, 4) reduction(+ : slow) nowait
             for (long long b = 0; b < blocks; ++b) {
                 const std::size_t begin = static_cast<std::size_t>(b) * 4096, end = std::min(n, begin + 4096);
                 if (projection.kind == ProjectionKind::perspective)
@@ -1679,10 +1772,12 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
     if (options.shading == ShadingMode::gouraud) light_vertices(prepared, objects, F.objects, threads, stats.vertices_lit);
     stats.times.vertex_ms = stage.ms();
 
-    // Triangles: cull, set up and bin, in runs of the triangle sequence, one run a thread.
+    // Triangles: cull, set up and bin, in runs of the triangle sequence, four runs a thread
+    // taken as threads come free (a thread the system holds back then delays no one).
     stage.restart();
-    int chunk_count = std::max<int>(threads, static_cast<int>((triangles + FastFrameData::max_chunk_triangles - 1) /
-                                                              FastFrameData::max_chunk_triangles));
+    const int needed = static_cast<int>((triangles + FastFrameData::max_chunk_triangles - 1) /
+                                        FastFrameData::max_chunk_triangles);
+    const int chunk_count = std::max(needed, threads == 1 ? 1 : std::min(4 * threads, FastFrameData::max_chunks));
     if (chunk_count > FastFrameData::max_chunks)
         throw Error(scene.file, "render_fast: too many triangles (" + std::to_string(triangles) + ")");
     F.chunks.resize(static_cast<std::size_t>(chunk_count));
@@ -1693,7 +1788,7 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
     TriangleJob job{&scene, &prepared, &F.objects, {}, options, fast, target.width, target.height,
                     F.bits, F.band_rows, F.bands, F.perspective, projection.kind};
     for (const ShadeObject& so : objects) job.contexts.push_back(so.context);
-#pragma omp parallel for num_threads(threads) schedule(static, 1)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
     for (int c = 0; c < chunk_count; ++c) triangle_stage(job, F.chunks[static_cast<std::size_t>(c)]);
     for (const Chunk& chunk : F.chunks) {
         stats.triangles_in += chunk.stats.triangles_in;
@@ -1709,6 +1804,7 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
         F.counts.slow_path += chunk.counts.slow_path;
     }
 
+    F.counts.triangle_ms = stage.ms();
     // Bands: scan-convert, then shade each visible pixel once.
     const ShadeJob shade_job{&F, options.shading, options.specular, options.sampler, fast.specialise, F.perspective};
     const bool forward = !fast.visibility_buffer;
@@ -1717,8 +1813,8 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
         long long fragments = 0, shaded = 0, powf_calls = 0;
         if (forward) {
             const int y_begin = band * F.band_rows, y_end = std::min(F.height, y_begin + F.band_rows);
-            std::fill(target.color.begin() + static_cast<std::ptrdiff_t>(y_begin) * F.width,
-                      target.color.begin() + static_cast<std::ptrdiff_t>(y_end) * F.width, scene.background);
+            fill_background(target.color.data() + static_cast<std::ptrdiff_t>(y_begin) * F.width, (y_end - y_begin) * F.width,
+                            scene.background);
         }
         raster_band(F, band, target, forward, &shade_job, &objects, fragments, shaded, powf_calls);
         write_band_depth(F, band, F.scratch[static_cast<std::size_t>(thread_index())], target);
@@ -1750,6 +1846,7 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
         stats.fragments_shaded = stats.pixels_covered;
     }
     stats.times.raster_ms = stage.ms();
+    F.counts.band_ms = stats.times.raster_ms - F.counts.triangle_ms;
     stats.times.total_ms = total.ms();
     F.valid = true;
     return stats;
@@ -1776,7 +1873,10 @@ RenderStats reshade(const FastScene& prepared, FastFrame& frame, Framebuffer& ta
     const Stopwatch total;
     const int threads = thread_count(fast);
     if (static_cast<int>(F.scratch.size()) < threads) F.scratch.resize(static_cast<std::size_t>(threads));
-    for (RowScratch& s : F.scratch) s.reserve(F.width, static_cast<int>(scene.lighting.lights.size()), F.band_rows);
+    for (RowScratch& s : F.scratch) {
+        s.reserve(F.width, static_cast<int>(scene.lighting.lights.size()), F.band_rows);
+        s.planes_band = -1;
+    }
     F.counts.powf_calls = 0;
     const SceneCamera& cam = scene.cameras[static_cast<std::size_t>(F.camera)];
     std::vector<ShadeObject> objects = shade_objects(scene, prepared, F, cam.world_to_camera);

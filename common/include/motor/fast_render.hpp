@@ -8,8 +8,7 @@
 ///     faces of closed meshes, triangles whose bounding box holds no pixel centre. The last
 ///     two produce no pixel in render() either (the box test is exact in the fixed-point
 ///     grid of the scan converter); back faces of a closed mesh seen from outside are never
-///     the nearest surface, except at a silhouette where sub-pixel snapping folds a
-///     nearly edge-on triangle over, the one stated exception (see cull_back_faces).
+///     the nearest surface (but see cull_back_faces for the one way they could be).
 ///   - Shades each visible pixel once: a visibility buffer (the drawn triangle and the first
 ///     pixel of its span in that row, per pixel) is filled first, then the pixels are shaded
 ///     with the weights recomputed exactly as the scan converter would have made them.
@@ -24,8 +23,11 @@
 /// depth key, edge rules, the illumination model — is the plain path's arithmetic, operation
 /// for operation (the file is compiled with -ffp-contract=off so that no multiply-add is
 /// fused where the plain path has none).
-/// Options render() has that this renderer does not speed up (incremental edge stepping,
-/// no snapping, more than 10 sub-pixel bits at large sizes) are drawn by render() itself.
+/// Options render() has that this renderer does not take (incremental edge stepping, no
+/// snapping) are drawn by render() itself. Triangles the fixed-point path cannot take (cut
+/// by the near or far plane, or with a corner at |x·2^bits| ≥ 2^23 on the sub-pixel grid:
+/// far off the screen, or many sub-pixel bits on a large image) go through the plain path's
+/// own clipping and edge buffer, then the same depth test and shading.
 
 #include <algorithm>
 #include <array>
@@ -49,9 +51,10 @@ struct FastOptions {
     /// Drop the back faces of closed meshes (every edge shared by exactly two triangles in
     /// opposite directions) whose every vertex is inside the near and far planes. The eye is
     /// then outside the solid, so the nearest surface at every pixel is a front face. The one
-    /// exception: a nearly edge-on triangle that snapping flips over at a silhouette, whose
-    /// few pixels render() draws and this skip leaves to the face behind (tested: at most
-    /// 0.05 % of the covered pixels, each within a few levels).
+    /// way this could differ from render(): a front face so nearly edge-on that sub-pixel
+    /// snapping turns it clockwise, yet covers a pixel centre no other face is nearer at.
+    /// Not seen on any scene of the tests or the benchmark (3.7k, 69k and 1.1M bunnies; the
+    /// report's three cameras): their images are render()'s bit for bit with it on.
     bool cull_back_faces = true;
     bool cull_frustum = true;       ///< drop whole meshes whose bounding sphere is outside the view
     bool cull_small = true;         ///< drop triangles whose bounding box holds no pixel centre
@@ -100,11 +103,14 @@ struct FastCounts {
     long long culled_small = 0;    ///< triangles whose bounding box holds no pixel centre
     long long slow_path = 0;       ///< triangles clipped or too large for the fixed-point path
     long long powf_calls = 0;      ///< pixels whose highlight needed powf()
+    double triangle_ms = 0;        ///< of RenderStats' raster_ms: culling, setting up and binning triangles
+    double band_ms = 0;            ///< of RenderStats' raster_ms: scanning and shading the bands
     int threads = 1;               ///< threads used
     int bands = 1;                 ///< row bands
     bool fell_back = false;        ///< the options were drawn by render() instead
 };
 
+/// What a FastFrame keeps between frames (defined in fast_render.cpp).
 struct FastFrameData;
 
 /// What one frame leaves behind: the visibility buffer and the frame's triangles, for
