@@ -37,9 +37,9 @@ struct LitColor {
 
 LitColor light_point(const ShadingContext& c, const glm::vec3& point, const glm::vec3& n) {
     const glm::vec3 none =
-        phong_model(c.material, glm::vec3(0.0f), point, n, c.ambient_light, c.lights, c.specular);
+        phong_model(c.material, glm::vec3(0.0f), point, n, c.ambient_light, c.lights, c.specular, c.math);
     const glm::vec3 white =
-        phong_model(c.material, glm::vec3(1.0f), point, n, c.ambient_light, c.lights, c.specular);
+        phong_model(c.material, glm::vec3(1.0f), point, n, c.ambient_light, c.lights, c.specular, c.math);
     return {none, white - none};
 }
 
@@ -186,8 +186,9 @@ void draw_object(const SceneObject& object, const ObjectInCamera& o, const Shadi
                     break;
                 case ShadingMode::phong:
                     color = phong_model(context.material, albedo, interpolate(position, f.bary),
-                                        safe_normalize(interpolate(normal, f.bary)),
-                                        context.ambient_light, context.lights, context.specular);
+                                        normalize_with(context.math, interpolate(normal, f.bary)),
+                                        context.ambient_light, context.lights, context.specular,
+                                        context.math);
                     break;
             }
             target.color[target.index(f.x, f.y)] = glm::clamp(color, 0.0f, 1.0f);
@@ -226,7 +227,7 @@ RenderStats render(const Scene& scene, int camera, const RenderOptions& options,
     for (const SceneObject& object : scene.objects) {
         const SceneMaterial& material = scene.materials[static_cast<std::size_t>(object.material)];
         const ShadingContext context{material.material, glm::vec3(1.0f), scene.lighting.ambient,
-                                     lights, options.specular};
+                                     lights, options.specular, options.math};
         stage.restart();
         const ObjectInCamera o =
             object_in_camera(object, cam.world_to_camera, camera_to_clip, context, options.shading);

@@ -46,14 +46,18 @@ std::vector<LightInCamera> lights_in_camera(const Lighting& lighting, const glm:
     return lights;
 }
 
+namespace {
+
 // [phong_model]
-glm::vec3 phong_model(const Material& m, const glm::vec3& albedo, const glm::vec3& point, const glm::vec3& n,
-                      const glm::vec3& ambient_light, std::span<const LightInCamera> lights, SpecularModel model) {
+/// Eqs. (2)–(5), with the square roots and powers of `Math` (ExactMath or FastMath).
+template <class Math>
+glm::vec3 illumination(const Material& m, const glm::vec3& albedo, const glm::vec3& point, const glm::vec3& n,
+                       const glm::vec3& ambient_light, std::span<const LightInCamera> lights, SpecularModel model) {
     glm::vec3 color = m.ambient * albedo * ambient_light;            // eq. (2)
-    const glm::vec3 o = safe_normalize(-point);                      // towards the eye
+    const glm::vec3 o = Math::normalize(-point);                     // towards the eye
     const bool has_view_direction = glm::dot(o, o) > 0.0f;          // false: eye at the point
     for (const LightInCamera& light : lights) {
-        const glm::vec3 l = safe_normalize(light.position - point);  // towards the light
+        const glm::vec3 l = Math::normalize(light.position - point);  // towards the light
         const float n_dot_l = glm::dot(n, l);
         if (!(n_dot_l > 0.0f)) continue;  // lit from behind or grazing: neither term
         color += m.diffuse * albedo * light.radiance * n_dot_l;      // eq. (3)
@@ -63,13 +67,23 @@ glm::vec3 phong_model(const Material& m, const glm::vec3& albedo, const glm::vec
             const glm::vec3 r = 2.0f * n_dot_l * n - l;              // l mirrored about n
             cosine = glm::dot(o, r);
         } else {
-            cosine = glm::dot(n, safe_normalize(l + o));             // Blinn's half vector
+            cosine = glm::dot(n, Math::normalize(l + o));            // Blinn's half vector
         }
-        if (cosine > 0.0f) color += m.specular * light.radiance * std::pow(cosine, m.shininess);  // (4)–(5)
+        if (cosine > 0.0f) color += m.specular * light.radiance * Math::pow(cosine, m.shininess);  // (4)–(5)
     }
     return color;
 }
 // [phong_model]
+
+}  // namespace
+
+glm::vec3 phong_model(const Material& m, const glm::vec3& albedo, const glm::vec3& point, const glm::vec3& n,
+                      const glm::vec3& ambient_light, std::span<const LightInCamera> lights, SpecularModel model,
+                      MathMode math) {
+    if (math == MathMode::fast) return illumination<FastMath>(m, albedo, point, n, ambient_light, lights, model);
+    if (math == MathMode::fast_pow) return illumination<FastPowMath>(m, albedo, point, n, ambient_light, lights, model);
+    return illumination<ExactMath>(m, albedo, point, n, ambient_light, lights, model);
+}
 
 std::array<glm::vec3, 3> gouraud_corner_colors(const ShadingContext& context, const CameraTriangle& t) {
     std::array<glm::vec3, 3> colors;

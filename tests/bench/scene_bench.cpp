@@ -1,6 +1,8 @@
 // The scene benchmark: run time against error. Renders the benchmark scene of DESIGN.md
 // (and the report's scene) under each variant of the pipeline — the plain renderer's
-// accuracy variants, and the fast renderer (fast_render.hpp) with 1 and 2 threads, each of
+// accuracy variants (sub-pixel bits, edge stepping, affine mapping, shading modes, exact or
+// fast sqrt and pow), the reference renderer itself (the pipeline in double precision: the
+// float-against-double row), and the fast renderer (fast_render.hpp) with 1 and 2 threads, each of
 // its skips off in turn, and re-shading after the blue light is toggled — times repeated
 // frames after a warm-up (file loading and preparation excluded), holds every image against
 // the reference renderer's, and prints one CSV row per variant:
@@ -49,6 +51,7 @@ enum class Renderer {
     plain,    ///< render()
     fast,     ///< render_fast()
     reshade,  ///< reshade() after the blue light is toggled, on a frame render_fast() drew
+    reference,  ///< render_reference(): the same frame in double precision (the ground truth)
 };
 
 /// One way of drawing: a name, how it changes the scene's own options, and who draws it.
@@ -81,7 +84,15 @@ std::vector<Variant> variants() {
         plain("flat", [](RenderOptions& o) { o.shading = ShadingMode::flat; }),
         plain("blinn-phong", [](RenderOptions& o) { o.specular = SpecularModel::blinn_phong; }),
         plain("cull-back", [](RenderOptions& o) { o.raster.cull = CullMode::back; }),
+        plain("fast-pow", [](RenderOptions& o) { o.math = MathMode::fast_pow; }),
+        plain("fast-pow-normalize", [](RenderOptions& o) { o.math = MathMode::fast; }),
     };
+    // Float against double: the reference renderer is the pipeline in double precision;
+    // its row times it (its error is 0 by definition: it is what the others are held to).
+    Variant reference;
+    reference.name = "double-reference";
+    reference.renderer = Renderer::reference;
+    v.push_back(reference);
     const auto fast = [](std::string name, int threads, Renderer renderer, bool basic,
                          const std::function<void(FastOptions&)>& tweak) {
         Variant row;
@@ -161,7 +172,8 @@ struct Bench {
 
 /// Times frames of one variant: two warm-up frames, then at least `min_frames` and until
 /// `min_ms` have passed (at most `max_frames`). Leaves the variant's image in `target`.
-motor::Timing time_variant(const Bench& b, const Variant& v, motor::Framebuffer& target, motor::FastFrame& frame) {
+motor::Timing time_variant(const Bench& b, const Variant& v, motor::Framebuffer& target, motor::FastFrame& frame,
+                           motor::ReferenceImage& reference) {
     RenderOptions options = motor::render_options(b.scene);
     v.change(options);
     motor::Light* blue = motor::find_light(b.scene, "blue");
@@ -180,9 +192,13 @@ motor::Timing time_variant(const Bench& b, const Variant& v, motor::Framebuffer&
                 motor::reshade(b.prepared, frame, target, v.fast);
             };
             break;
+        case Renderer::reference:
+            draw = [&] { reference = motor::render_reference(b.scene, b.camera, target.width, target.height); };
+            break;
     }
     const bool blue_was_on = blue && blue->on;
-    for (int i = 0; i < 2; ++i) draw();
+    const int warm_up = v.renderer == Renderer::reference ? 1 : 2;  // the reference takes seconds on large frames
+    for (int i = 0; i < warm_up; ++i) draw();
     std::vector<double> samples;
     motor::Stopwatch total;
     while (static_cast<int>(samples.size()) < b.max_frames &&
@@ -316,16 +332,20 @@ int main(int argc, char** argv) {
                 for (std::size_t vi = 0; vi < chosen.size(); ++vi) {
                     const Variant& v = *chosen[vi];
                     motor::FastFrame frame;
-                    const motor::Timing t = time_variant(b, v, target, frame);
+                    motor::ReferenceImage double_image;
+                    const motor::Timing t = time_variant(b, v, target, frame, double_image);
                     Row& row = rows[vi];
                     row.medians.push_back(t.median_ms);
                     if (r == 0) {
                         row.variant = v.name;
                         row.timing = t;
-                        row.threads = v.renderer == Renderer::plain ? 1 : frame.counts().threads;
-                        row.error = motor::compare_images(target.to_image(), reference.image, motor::Rgb8{});
+                        const bool one_thread = v.renderer == Renderer::plain || v.renderer == Renderer::reference;
+                        row.threads = one_thread ? 1 : frame.counts().threads;
+                        row.error = motor::compare_images(
+                            v.renderer == Renderer::reference ? double_image.image : target.to_image(),
+                            reference.image, motor::Rgb8{});
                         // The fast rows draw the default options: render()'s frame is theirs.
-                        if (v.renderer != Renderer::plain) row.plain_diff = bit_differences(target, plain);
+                        if (!one_thread) row.plain_diff = bit_differences(target, plain);
                     }
                     row.timing.min_ms = std::min(row.timing.min_ms, t.min_ms);
                     row.timing.max_ms = std::max(row.timing.max_ms, t.max_ms);

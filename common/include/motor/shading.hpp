@@ -17,6 +17,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "motor/fast_math.hpp"
 #include "motor/framebuffer.hpp"
 #include "motor/mesh.hpp"
 #include "motor/projection.hpp"
@@ -81,9 +82,7 @@ std::vector<LightInCamera> lights_in_camera(const Lighting& lighting, const glm:
 /// `v` scaled to unit length, or (0,0,0) when its length is zero (or not finite), where
 /// glm::normalize would return NaN.
 inline glm::vec3 safe_normalize(const glm::vec3& v) {
-    const float length_squared = glm::dot(v, v);
-    if (!(length_squared > 0.0f) || !std::isfinite(length_squared)) return glm::vec3(0.0f);
-    return v / std::sqrt(length_squared);
+    return ExactMath::normalize(v);
 }
 
 /// Eqs. (2)–(5) at a camera-space point (the eye is at the origin, o = normalize(−point)); n must be unit;
@@ -93,8 +92,10 @@ inline glm::vec3 safe_normalize(const glm::vec3& v) {
 /// (the framebuffer clamps when it makes the 8-bit image).
 /// A light at the point itself (l of zero length) adds nothing; an eye at the point (o of
 /// zero length) sees no highlight; a zero n gets the ambient term only. None gives NaN.
+/// `math` chooses `std::sqrt` and `std::pow` or the approximations of fast_math.hpp.
 glm::vec3 phong_model(const Material& m, const glm::vec3& albedo, const glm::vec3& point, const glm::vec3& n,
-                      const glm::vec3& ambient_light, std::span<const LightInCamera> lights, SpecularModel model);
+                      const glm::vec3& ambient_light, std::span<const LightInCamera> lights, SpecularModel model,
+                      MathMode math = MathMode::exact);
 
 /// Everything the illumination model needs besides the point and its normal.
 struct ShadingContext {
@@ -103,11 +104,12 @@ struct ShadingContext {
     glm::vec3 ambient_light{1.0f};      ///< Λ_A
     std::vector<LightInCamera> lights;  ///< lights that are on, camera space
     SpecularModel specular = SpecularModel::phong;  ///< which specular term
+    MathMode math = MathMode::exact;                ///< exact or approximate sqrt and pow
 };
 
-/// phong_model() with the context's material, lights and specular model.
+/// phong_model() with the context's material, lights, specular model and math.
 inline glm::vec3 shade_point(const ShadingContext& c, const glm::vec3& point, const glm::vec3& n) {
-    return phong_model(c.material, c.albedo, point, n, c.ambient_light, c.lights, c.specular);
+    return phong_model(c.material, c.albedo, point, n, c.ambient_light, c.lights, c.specular, c.math);
 }
 
 /// Blends three corner values with barycentric weights: v₀·b.x + v₁·b.y + v₂·b.z.
@@ -139,7 +141,7 @@ inline glm::vec3 gouraud_fragment(const std::array<glm::vec3, 3>& corner_colors,
 /// Phong, per pixel: position and normal interpolated with the fragment's weights, the
 /// normal renormalised, then the illumination model evaluated there.
 inline glm::vec3 phong_fragment(const ShadingContext& context, const CameraTriangle& t, const glm::vec3& bary) {
-    return shade_point(context, interpolate(t.position, bary), safe_normalize(interpolate(t.normal, bary)));
+    return shade_point(context, interpolate(t.position, bary), normalize_with(context.math, interpolate(t.normal, bary)));
 }
 // [interpolation]
 

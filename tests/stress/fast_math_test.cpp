@@ -1,0 +1,101 @@
+// The fast math of fast_math.hpp against double precision: the error bounds its header
+// states, no NaN or infinity for any finite input, and the zero cases of the exact path.
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "motor/fast_math.hpp"
+#include "motor/shading.hpp"
+
+namespace {
+
+using motor::approx_exp2;
+using motor::approx_inverse_sqrt;
+using motor::approx_log2;
+using motor::approx_pow;
+
+/// Every float in [lo, hi) visited with a stride of `step` units in the last place.
+template <class F>
+void for_floats(float lo, float hi, std::uint32_t step, F&& f) {
+    for (std::uint32_t bits = std::bit_cast<std::uint32_t>(lo); bits < std::bit_cast<std::uint32_t>(hi); bits += step)
+        f(std::bit_cast<float>(bits));
+}
+
+TEST(FastMath, InverseSqrtWithinItsStatedErrorOverEveryNormalFloat) {
+    double worst = 0;
+    for_floats(std::numeric_limits<float>::min(), std::numeric_limits<float>::max(), 997, [&](float x) {
+        const double exact = 1.0 / std::sqrt(static_cast<double>(x));
+        worst = std::max(worst, std::fabs(approx_inverse_sqrt(x) / exact - 1.0));
+    });
+    EXPECT_LT(worst, 1.8e-3);
+    EXPECT_GT(worst, 1.0e-3);  // it is an approximation: one Newton step leaves ~1.75e-3
+}
+
+TEST(FastMath, Log2AndExp2WithinTheirPolynomialsError) {
+    double worst_log = 0, worst_exp = 0;
+    for_floats(1e-30f, 1.0f, 4099, [&](float x) {
+        worst_log = std::max(worst_log, std::fabs(approx_log2(x) - std::log2(static_cast<double>(x))));
+    });
+    for (double step = -125.9; step <= 0.0; step += 0.0137) {
+        const float y = static_cast<float>(step);  // the exact value is of the float the function gets
+        const double exact = std::exp2(static_cast<double>(y));
+        worst_exp = std::max(worst_exp, std::fabs(approx_exp2(y) / exact - 1.0));
+    }
+    EXPECT_LT(worst_log, 1.2e-4);
+    EXPECT_LT(worst_exp, 4.0e-6);
+}
+
+TEST(FastMath, PowErrorOfTheHighlightStaysNearOneLevelForBothMaterials) {
+    // The highlight is ks·x^ρ with ks ≤ 0.78: its error in levels of 255.
+    for (const float shininess : {32.0f, 89.6f}) {
+        double worst = 0;
+        for (double x = 1e-4; x <= 1.0; x += 1e-5) {
+            const double exact = std::pow(x, static_cast<double>(shininess));
+            worst = std::max(worst, std::fabs(approx_pow(static_cast<float>(x), shininess) - exact));
+        }
+        EXPECT_LT(0.78 * worst * 255.0, 1.5) << "shininess " << shininess;
+    }
+}
+
+TEST(FastMath, EdgesGiveZeroOrOneNeverNaN) {
+    EXPECT_EQ(approx_exp2(-126.5f), 0.0f);  // below the normal floats
+    EXPECT_EQ(approx_exp2(-1e30f), 0.0f);
+    EXPECT_EQ(approx_exp2(std::numeric_limits<float>::quiet_NaN()), 0.0f);
+    EXPECT_NEAR(approx_pow(1.0f, 89.6f), 1.0f, 1e-5f);
+    EXPECT_NEAR(approx_pow(1.001f, 89.6f), 1.0f, 1e-5f);  // a cosine rounded past 1: clamped
+    EXPECT_EQ(approx_pow(1e-30f, 89.6f), 0.0f);
+    EXPECT_EQ(motor::FastMath::normalize(glm::vec3(0.0f)), glm::vec3(0.0f));
+    EXPECT_EQ(motor::FastMath::normalize(glm::vec3(std::numeric_limits<float>::infinity(), 0, 0)), glm::vec3(0.0f));
+}
+
+TEST(FastMath, FastShadingStaysFiniteAndCloseOnRandomPoints) {
+    std::mt19937 rng(7);
+    const auto uniform = [&](float lo, float hi) { return lo + (hi - lo) * static_cast<float>(rng()) / 4294967296.0f; };
+    const motor::Material m = motor::report_material(2);
+    const std::vector<motor::LightInCamera> lights = {{{2, 2, 2}, {1, 1, 1}}, {{-2, 0, 1}, {0, 0, 1}}};
+    double worst_pow = 0, worst_all = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const glm::vec3 p(uniform(-1, 1), uniform(-1, 1), uniform(-4, -2));
+        const glm::vec3 n = motor::safe_normalize(glm::vec3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)));
+        const auto shade = [&](motor::MathMode math) {
+            return motor::phong_model(m, glm::vec3(1), p, n, glm::vec3(1), lights, motor::SpecularModel::phong, math);
+        };
+        const glm::vec3 exact = shade(motor::MathMode::exact);
+        const glm::vec3 fast_pow = shade(motor::MathMode::fast_pow), fast = shade(motor::MathMode::fast);
+        for (int c = 0; c < 3; ++c) {
+            ASSERT_TRUE(std::isfinite(fast[c]) && std::isfinite(fast_pow[c]));
+            worst_pow = std::max(worst_pow, static_cast<double>(std::fabs(fast_pow[c] - exact[c])));
+            worst_all = std::max(worst_all, static_cast<double>(std::fabs(fast[c] - exact[c])));
+        }
+    }
+    EXPECT_LT(worst_pow * 255.0, 1.5);
+    // The normalisations' error, raised to the power 89.6, is what costs whole levels.
+    EXPECT_GT(worst_all, worst_pow);
+    EXPECT_LT(worst_all * 255.0, 128.0);
+}
+
+}  // namespace
