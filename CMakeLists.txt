@@ -22,6 +22,16 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # libstb.so holds the imple
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(GTest CONFIG REQUIRED)
 find_package(benchmark CONFIG)
+# Optional: chapter 08's window (--window, make view; libsdl2-dev). Without it the rest builds.
+option(MOTOR_WINDOW "Build chapter 08's --window on SDL2 when pkg-config finds sdl2" ON)
+set(MOTOR_HAVE_SDL2 FALSE)
+if(MOTOR_WINDOW)
+  pkg_check_modules(SDL2 QUIET IMPORTED_TARGET sdl2)
+  set(MOTOR_HAVE_SDL2 ${SDL2_FOUND})
+endif()
+if(NOT MOTOR_HAVE_SDL2)
+  message(STATUS "chapter-08 --window unavailable: SDL2 not found or MOTOR_WINDOW off (apt-get install libsdl2-dev)")
+endif()
 
 include(cmake/Motor.cmake)
 

@@ -8,20 +8,26 @@ FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := fuzz_obj fuzz_scene fuzz_texture
 JOBS       ?= $(shell nproc)
 ARGS       ?=
+CHAPTER    ?=
 MATHJAX_DIR := /usr/share/javascript/mathjax
 
 CHAPTERS := $(sort $(patsubst chapters/%/,%,$(wildcard chapters/[0-9][0-9]_*/)))
 CHAPTER_TARGETS := $(foreach c,$(CHAPTERS),chapter-$(firstword $(subst _, ,$(c))))
 
-.PHONY: setup configure run test test-asan grade report bench micro-bench fuzz assets-large clean $(CHAPTER_TARGETS) help
+.PHONY: setup configure run view test test-asan grade starter starter-check mistakes report report-results bench micro-bench fuzz assets-large clean $(CHAPTER_TARGETS) help
 
 help:
 	@echo "make run          render the report's full scene (chapter 08) from the committed assets"
+	@echo "make view         chapter 08 in a window (SDL2): keys 1 2 3 R B M S T, Q quits (ARGS=... to pass options)"
 	@echo "make chapter-NN   build chapter NN (Release) and run it with its defaults (ARGS=... to pass options)"
 	@echo "make test         build everything and run every suite"
 	@echo "make test-asan    the same with AddressSanitizer and UndefinedBehaviorSanitizer"
-	@echo "make report       the HTML report (Doxygen) in $(BUILD)/docs/html: chapters, figures, reference"
-	@echo "make grade        run the graded suites and print points per chapter"
+	@echo "make report       the HTML report (Doxygen) in $(BUILD)/report/html: chapters, figures, recorded results, reference"
+	@echo "make report-results  run the benchmark again, record it in docs/results/, then make report"
+	@echo "make grade        run the graded suites, print points per chapter, write $(BUILD)/grade/results.json (CHAPTER=04: one)"
+	@echo "make starter      CHAPTER=04 DEST=dir (or FROM=04): a copy with the solutions replaced by stubs"
+	@echo "make mistakes     the pictures of the classic mistakes, out/chapter-NN/mistake_*.png"
+	@echo "make starter-check strip each chapter in turn in a copy and check its grade drops (docs/grading.md)"
 	@echo "make bench        run time against error: one CSV row per variant, and the plot (out/bench/)"
 	@echo "make micro-bench  Google Benchmark of each pipeline stage on the bunny (Release)"
 	@echo "make fuzz         libFuzzer on the OBJ, scene and PNG readers, FUZZ_SECONDS=60 each (clang, build-fuzz/)"
@@ -42,6 +48,13 @@ $(CHAPTER_TARGETS): chapter-%: configure
 
 run: chapter-08
 
+# The window (chapter 08 --window). Configured again first: a build folder made before
+# libsdl2-dev was installed would otherwise keep its stub that says "built without SDL2".
+view: setup
+	@cmake -S . -B $(BUILD) >/dev/null  # Release unless the folder says otherwise (CMakeLists.txt)
+	@cmake --build $(BUILD) -j$(JOBS) --target chapter-08 | grep -v "^\[\|^Consolidate\|^gmake" || true
+	$(BUILD)/bin/chapter-08 --window $(ARGS)
+
 test: configure
 	cmake --build $(BUILD) -j$(JOBS)
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) $(CTEST_ARGS)
@@ -55,25 +68,60 @@ test-asan: setup
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS) -LE "slow|gl" $(CTEST_ARGS)
 
+# The graded suites (docs/grading.md). A suite that does not compile scores 0 and the others
+# still count: each is built on its own, and a stale binary is removed rather than graded.
+GRADED := $(if $(CHAPTER),$(CHAPTER),$(patsubst chapter-%,%,$(CHAPTER_TARGETS)))
 grade: configure
-	cmake --build $(BUILD) -j$(JOBS)
-	rm -rf $(BUILD)/results
-	-ctest --test-dir $(BUILD) -L graded -j$(JOBS) >/dev/null
-	@python3 tools/grade.py $(BUILD)/results
+	@for c in $(GRADED); do cmake --build $(BUILD) -j$(JOBS) --target test-$$c chapter-$$c >/dev/null 2>$(BUILD)/build-$$c.log \
+	  || { echo "grade: test-$$c does not build (errors in $(BUILD)/build-$$c.log)"; grep -m5 "error" $(BUILD)/build-$$c.log; rm -f $(BUILD)/bin/test-$$c; }; done
+	@python3 tools/grade.py --build $(BUILD) --jobs $(JOBS) $(if $(CHAPTER),--chapter $(CHAPTER))
+
+# The pictures of the classic mistakes, into out/chapter-NN/mistake_*.png (the chapters' pages).
+mistakes: configure
+	@cmake --build $(BUILD) -j$(JOBS) --target mistakes | grep -E "error|warning" || true
+	$(BUILD)/bin/mistakes $(ARGS)
+
+starter:
+	@test -n "$(DEST)" -a -n "$(CHAPTER)$(FROM)" || { echo "usage: make starter CHAPTER=04 DEST=dir  (or FROM=04: chapter 04 and every later one)"; exit 1; }
+	@python3 tools/make_starter.py copy --dest $(DEST) $(if $(FROM),--from $(FROM),--chapter $(CHAPTER))
+
+starter-check: setup
+	@python3 tools/make_starter.py check --work $(BUILD)/starter-check --jobs $(JOBS) $(if $(CHAPTER),--chapters $(CHAPTER))
+
+# The report needs the chapter programs only (they draw its figures) and shows the benchmark
+# run recorded in docs/results/, so it needs no benchmark run: `make report-results` renews it.
+# Fig. 7 is the window's screenshot (out/chapter-08/fig7_window.png, tools/fig7_window.py on a
+# private Xvfb) when the machine can take it (exit 77: it cannot), and otherwise the command
+# line: chapter-08 playing the report's keys, and what it printed.
+REPORT_DIR = $(BUILD)/report
+FIG7_COMMAND = chapter-08 --keys 2RB --assets assets --out out/chapter-08/fig7_keys_2RB.png
 
 report: configure
 	@tools/setup.sh --all
-	cmake --build $(BUILD) -j$(JOBS)
+	cmake --build $(BUILD) -j$(JOBS) --target $(CHAPTER_TARGETS) mistakes
 	@for c in $(CHAPTER_TARGETS); do echo "report: running $$c"; $(BUILD)/bin/$$c >/dev/null || exit 1; done
-	@test -f out/bench/results.csv || { echo "report: no benchmark results yet, running a quick one"; $(BUILD)/bin/bench --quick >/dev/null && tools/plot_bench.sh out/bench; }
-	@tools/csv_to_html.sh out/bench/results.csv out/bench/results_table.html
-	doxygen $(BUILD)/docs/Doxyfile
+	@echo "report: the classic mistakes"; $(BUILD)/bin/mistakes >/dev/null
+	@echo "report: Fig. 7, the window"; python3 tools/fig7_window.py --program $(BUILD)/bin/chapter-08 \
+	  --out out/chapter-08/fig7_window.png >/dev/null; rc=$$?; test $$rc -eq 0 -o $$rc -eq 77
+	@mkdir -p $(REPORT_DIR)/include
+	@{ echo '$$ build/bin/$(FIG7_COMMAND)'; $(BUILD)/bin/$(FIG7_COMMAND); } > $(REPORT_DIR)/include/fig7_command_line.txt
+	@tools/report_results.sh docs/results $(REPORT_DIR)/include
+	@{ cat $(REPORT_DIR)/Doxyfile; test ! -f out/chapter-08/fig7_window.png || echo "ENABLED_SECTIONS = fig7_window"; } \
+	  | doxygen - || { cat $(REPORT_DIR)/warnings.log; echo "report: Doxygen failed (warnings above, in $(REPORT_DIR)/warnings.log)"; exit 1; }
 	@# Formulas offline: the pages load MathJax 2 from html/mathjax (MATHJAX_RELPATH), a copy of
 	@# the parts of Debian's libjs-mathjax they use (TeX in, HTML-CSS out with the TeX fonts).
-	@rm -rf $(BUILD)/docs/html/mathjax && mkdir -p $(BUILD)/docs/html/mathjax
+	@rm -rf $(REPORT_DIR)/html/mathjax && mkdir -p $(REPORT_DIR)/html/mathjax
 	@cd $(MATHJAX_DIR) && cp -RL --parents MathJax.js extensions jax/element jax/input/TeX \
-	  jax/output/HTML-CSS fonts/HTML-CSS/TeX localization/en $(abspath $(BUILD))/docs/html/mathjax/
-	@echo "report: open $(BUILD)/docs/html/index.html"
+	  jax/output/HTML-CSS fonts/HTML-CSS/TeX localization/en $(abspath $(REPORT_DIR))/html/mathjax/
+	@echo "report: open $(abspath $(REPORT_DIR))/html/index.html"
+
+report-results: configure
+	@tools/setup.sh --all
+	@cmake --build $(BUILD) -j$(JOBS) --target bench | grep -E "error|warning" || true
+	$(BUILD)/bin/bench $(ARGS)
+	@tools/plot_bench.sh out/bench
+	@tools/record_results.sh out/bench docs/results "build/bin/bench $(ARGS)"
+	@$(MAKE) --no-print-directory report BUILD=$(BUILD)
 
 bench: configure
 	@tools/setup.sh --all

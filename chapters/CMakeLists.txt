@@ -8,6 +8,16 @@ add_chapter(06 phong_gouraud)
 add_chapter(07 textures)
 add_chapter(08 full_scene)
 
+# Chapter 08's window (--window, make view): on SDL2 when the top level found it; without
+# SDL2 window.cpp is a stub that says so, and everything else builds the same.
+if(TARGET chapter-08)
+  target_sources(chapter-08 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/08_full_scene/window.cpp)
+  if(MOTOR_HAVE_SDL2)
+    target_link_libraries(chapter-08 PRIVATE PkgConfig::SDL2)
+    target_compile_definitions(chapter-08 PRIVATE MOTOR_HAVE_SDL2=1)
+  endif()
+endif()
+
 # Every chapters/NN_name folder must be one of the above: a folder left out is a failing
 # check (a warning now and a failing test in CTest), not a silent rot.
 file(GLOB chapter_dirs RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS

@@ -13,6 +13,8 @@ add_subdirectory(bench)
 add_subdirectory(fuzz_regressions)
 add_subdirectory(stress)
 add_subdirectory(fast)
+add_subdirectory(report)
+add_subdirectory(gui)  # chapter 08's window under Xvfb (label gui)
 
 # The OpenGL reference image (tests/gl/README.md): built only where EGL and desktop GL
 # (libglvnd) are found, so the project configures without them.

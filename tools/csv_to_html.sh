@@ -28,5 +28,6 @@ awk -F, '
   }
   END { print "</table></div>" }
 ' "$in" > "$tmp"
+chmod 644 "$tmp"
 mv "$tmp" "$out"
 trap - EXIT

@@ -11,11 +11,14 @@ packages=(
   nlohmann-json3-dev             # scene files (chapter 08)
   libgtest-dev libgmock-dev      # graded suites
   libbenchmark-dev               # micro-benchmarks
+  libsdl2-dev                    # chapter 08's window (--window, make view; optional at build time)
+  xvfb xdotool imagemagick python3  # the window's test (ctest -L gui) and Fig. 7's screenshot
 )
-# Extra tools for `make report` (libjs-mathjax: formulas without a network), `make bench`
+# Extra tools for `make report` (libjs-mathjax: formulas without a network; doxygen-awesome-css:
+# its look; chromium: the headless check of tests/report/), `make bench`
 # plots and `make fuzz`; pass --all to include.
 if [[ "${1:-}" == "--all" ]]; then
-  packages+=(doxygen graphviz libjs-mathjax gnuplot-nox clang libclang-rt-14-dev)
+  packages+=(doxygen graphviz libjs-mathjax doxygen-awesome-css chromium gnuplot-nox clang libclang-rt-14-dev)
 fi
 
 missing=()

@@ -8,12 +8,16 @@
 
 #include "motor/assets.hpp"
 #include "motor/cli.hpp"
+#include "motor/controls.hpp"
 #include "motor/error.hpp"
+#include "motor/fast_render.hpp"
 #include "motor/framebuffer.hpp"
 #include "motor/image.hpp"
+#include "motor/memory.hpp"
 #include "motor/render.hpp"
 #include "motor/scene.hpp"
 #include "motor/stopwatch.hpp"
+#include "window.hpp"
 
 namespace {
 
@@ -86,8 +90,12 @@ motor::Scene prepare(const Request& r, const std::string& assets, motor::View& v
             throw motor::Error(scene.file, "--blue: the scene has no light named \"blue\"");
         view.blue_on = *r.blue;
     }
-    motor::press_keys(view, r.keys, scene);
-    motor::apply_view(scene, view);
+    // The report's keys and Motor's M, S, T, exactly as the window plays them (controls.hpp).
+    motor::Controls controls = motor::initial_controls(scene);
+    controls.view = view;
+    motor::play_controls(controls, r.keys, scene);
+    motor::apply_controls(scene, controls);
+    view = controls.view;
     motor::report_stage("load scene", watch.ms(), scene.file);
     std::printf("  scene: %s\n", describe(scene).c_str());
     return scene;
@@ -116,17 +124,48 @@ void write(const motor::Framebuffer& frame, const std::string& path) {
     std::printf("wrote %s\n", path.c_str());
 }
 
-/// --frames N: one warm-up frame, then N timed frames (rendering only: the scene is loaded).
-void time_frames(const motor::Scene& scene, const motor::View& view, int frames) {
+/// Which renderer --frames times: the fast one (fast_render.hpp, the same image bit for
+/// bit) or the plain one this chapter's text walks through (render.hpp).
+struct Timed {
+    bool fast = true;  ///< render_fast() rather than render()
+    int threads = 0;   ///< the fast renderer's threads; 0 = every core
+};
+
+/// --frames N: one warm-up frame, then N timed frames (rendering only: the scene is loaded),
+/// and the memory the frames needed beside the scene's own data.
+void time_frames(const motor::Scene& scene, const motor::View& view, int frames, const Timed& timed) {
+    const std::size_t loaded_peak = motor::peak_resident_bytes();
+    const bool phase_peak = motor::reset_peak_resident();
     motor::Framebuffer frame(scene.width, scene.height);
     const motor::RenderOptions options = motor::render_options(scene);
-    motor::render(scene, view.camera, options, frame);
+    const motor::FastScene prepared = motor::prepare_fast(scene);
+    motor::FastFrame kept;
+    motor::FastOptions fast;
+    fast.threads = timed.threads;
+    auto draw = [&] {
+        return timed.fast ? motor::render_fast(prepared, view.camera, options, frame, fast, &kept)
+                          : motor::render(scene, view.camera, options, frame);
+    };
+    draw();
     std::vector<double> ms;
-    for (int i = 0; i < frames; ++i)
-        ms.push_back(motor::render(scene, view.camera, options, frame).times.total_ms);
+    for (int i = 0; i < frames; ++i) ms.push_back(draw().times.total_ms);
     const motor::Timing t = motor::summarize(ms);
     std::printf("frames=%d median_ms=%.3f min_ms=%.3f max_ms=%.3f\n", frames, t.median_ms, t.min_ms,
                 t.max_ms);
+    std::size_t mesh = 0;
+    for (const motor::SceneObject& o : scene.objects) mesh += motor::mesh_bytes(o.mesh);
+    const std::size_t framebuffer = frame.color.size() * sizeof(frame.color[0]) + frame.depth.size() * sizeof(frame.depth[0]);
+    constexpr double mb = 1024.0 * 1024.0;
+    std::printf("  renderer %s, %d thread(s); mesh data %.1f MB, framebuffer %.1f MB; peak resident %.1f MB "
+                "after loading",
+                timed.fast ? "fast" : "plain", timed.fast ? kept.counts().threads : 1, mesh / mb, framebuffer / mb,
+                loaded_peak / mb);
+    if (phase_peak) {
+        const double rendering_peak = static_cast<double>(motor::peak_resident_bytes());
+        std::printf(", %.1f MB while rendering (%.2fx mesh data + framebuffer)", rendering_peak / mb,
+                    rendering_peak / static_cast<double>(mesh + framebuffer));
+    }
+    std::printf("\n");
 }
 
 /// The report's three figures, each from the committed scene files.
@@ -167,13 +206,29 @@ int main(int argc, char** argv) {
         r.keys = args.text("keys", "");
         if (args.has("size")) r.size = args.size("size", {400, 400});
         r.mesh = args.text("mesh", "");
+        const bool window = args.flag("window");
+        chapter08::WindowOptions window_options;
+        window_options.overlay = args.on_off("overlay", window_options.overlay);
         const int frames = args.integer("frames", 0, 1, 100000);
+        Timed timed;
+        timed.fast = args.choice("renderer", "fast", {"fast", "plain"}) == "fast";
+        timed.threads = args.integer("threads", 0, 0, 256);
         const bool one_view = args.has("scene") || args.has("camera") || args.has("material") ||
                               args.has("shading") || args.has("rotate-y") || args.has("blue") ||
                               args.has("keys") || args.has("size") || args.has("mesh") ||
                               args.has("frames") || ends_with(out, ".png");
         args.finish();
 
+        if (window) {
+            // The same scene, options and keys as one image, then the keys live (window.hpp).
+            if (!chapter08::window_available()) throw motor::Error("", "--window: built without SDL2");
+            motor::View view;
+            motor::Scene scene = prepare(r, assets, view);
+            motor::Controls controls = motor::initial_controls(scene);
+            controls.view = view;
+            chapter08::run_window(scene, controls, window_options);
+            return;
+        }
         if (!one_view) {
             for (const Figure& f : figures) {
                 Request figure;
@@ -190,7 +245,7 @@ int main(int argc, char** argv) {
         motor::View view;
         const motor::Scene scene = prepare(r, assets, view);
         if (frames > 0) {
-            time_frames(scene, view, frames);
+            time_frames(scene, view, frames, timed);
             if (ends_with(out, ".png")) write(render_view(scene, view), out);
             return;
         }

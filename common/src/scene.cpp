@@ -619,6 +619,7 @@ View initial_view(const Scene& scene) {
 
 // [press_keys]
 void press_keys(View& view, const std::string& keys, const Scene& scene) {
+    // BEGIN SOLUTION chapter-08
     const int cameras = static_cast<int>(scene.cameras.size());
     const bool has_blue = std::any_of(scene.lighting.lights.begin(), scene.lighting.lights.end(),
                                       [](const Light& l) { return l.name == "blue"; });
@@ -645,11 +646,14 @@ void press_keys(View& view, const std::string& keys, const Scene& scene) {
             throw Error("", where + ": unknown key " + shown + " (the keys are 1, 2, 3, R and B)");
         }
     }
+    // END SOLUTION
 }
 
 void apply_view(Scene& scene, const View& view) {
+    // BEGIN SOLUTION chapter-08
     for (SceneObject& object : scene.objects) object.turn_y = view.turn_y;
     if (Light* blue = find_light(scene, "blue")) blue->on = view.blue_on;
+    // END SOLUTION
 }
 // [press_keys]
 

@@ -1,0 +1,169 @@
+#!/usr/bin/env python3
+"""The window of chapter 08 tested as a user would (label gui, tests/gui/README.md).
+
+On a private Xvfb it starts `chapter-08 --window --overlay off`, presses keys with xdotool,
+and after each key takes a screenshot of the window with ImageMagick's `import` and compares
+it with what `chapter-08 --keys SEQ --size WxH` writes for the keys pressed so far. One
+resize in the middle checks that the window renders at its new size.
+
+Tolerance: at most 0.05% of the pixels may differ, by any amount (0 are expected: the
+window's render_fast() equals the offline render() bit for bit and the screenshot is the
+texture copied 1:1; the slack is for render_fast's one documented way to differ, a nearly
+edge-on front face, which would flip single pixels).
+
+Also checked: B re-shades (the frame line says "reshade") instead of rasterising; each key
+makes exactly one frame, a key that is not a control (X) or that changes nothing (3 when
+camera 3 already looks) makes none; Esc quits with status 0.
+
+Exit status: 0 passed, 1 failed, 77 skipped (no Xvfb, xdotool or ImageMagick, no X server,
+or chapter-08 built without SDL2). Hard limit: 90 s; every wait polls with a deadline.
+"""
+
+import argparse
+import concurrent.futures
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import window_driver as wd  # noqa: E402
+
+MAX_DIFFERING = 0.0005  # fraction of the pixels
+HARD_LIMIT_S = 90
+
+# (what to do, argument): a key as xdotool names it, or a resize. The keys cover every
+# control; B twice (off and on again), S three times (a full cycle), T twice. Two presses
+# must draw nothing, which the next step checks (it must be the one frame after the last):
+# "none", a key that is no control, and "same", a key that changes nothing (the camera
+# already looking), which --keys then plays too.
+STEPS = [
+    ("key", "2"), ("key", "r"), ("key", "b"), ("none", "x"), ("key", "m"), ("key", "s"), ("key", "t"),
+    ("key", "3"), ("same", "3"), ("key", "b"), ("key", "s"),
+    ("resize", (480, 320)),
+    ("key", "1"), ("key", "r"), ("key", "s"), ("key", "t"), ("key", "m"),
+]
+
+
+def offline(program, keys, size, path, assets):
+    args = [program, "--size", "%dx%d" % size, "--out", path]
+    if keys:
+        args += ["--keys", keys]
+    if assets:
+        args += ["--assets", assets]
+    r = subprocess.run(args, capture_output=True, text=True, timeout=60)
+    if r.returncode != 0:
+        raise wd.Failure("offline %s: %s" % (" ".join(args[1:]), r.stderr.strip()))
+    return wd.read_png(path)
+
+
+def plan():
+    """Each compared step: (label, actions before it, keys pressed so far, window size)."""
+    keys, size, actions, label = "", (400, 400), [], "start"
+    steps = [("start", [], "", size)]
+    for what, arg in STEPS:
+        actions.append((what, arg))
+        if what in ("key", "same"):
+            keys += arg.upper()
+        if what == "resize":
+            size = arg
+        if what in ("key", "resize"):
+            label = " then ".join("%s %s" % (w, a if w != "resize" else "%dx%d" % a) for w, a in actions)
+            steps.append((label, actions, keys, size))
+            actions = []
+    return steps
+
+
+def run(program, work, assets):
+    wd.require_tools()
+    started = time.monotonic()
+    failures = []
+    with wd.XServer() as x:
+        print("Xvfb on display %s" % x.display)
+        # The offline images are known in advance: render them beside the window, two at a time.
+        pool = concurrent.futures.ThreadPoolExecutor(max_workers=2)
+        expected_images = [pool.submit(offline, program, keys, size, os.path.join(work, "offline_%02d.png" % n), assets)
+                           for n, (_, _, keys, size) in enumerate(plan())]
+        args = ["--overlay", "off"] + (["--assets", assets] if assets else [])
+        win = wd.Window(x, program, args, workdir=work)
+        try:
+            win.wait_shown()
+            frames_before = 0
+            for n, (label, actions, keys, size) in enumerate(plan()):
+                for what, arg in actions:
+                    if what == "resize":
+                        win.resize(*arg)
+                    else:
+                        win.key(arg)
+                frame = win.wait_frame(keys, size)
+                made, frames_before = frame[0] - frames_before, frame[0]
+                expected = expected_images[n].result()
+                allowed = MAX_DIFFERING * size[0] * size[1]
+                # The frame line is printed once the texture is updated; the X server may show
+                # it a moment later, so look until the picture settles on the expected one.
+                shot = [None]
+
+                def settled():
+                    shot[0] = win.screenshot_ppm()
+                    return wd.difference(shot[0], expected)[0] <= allowed
+                t0 = time.monotonic()
+                try:
+                    wd.poll("the window to show the offline image", settled, 5.0)
+                except wd.Timeout:
+                    pass  # compared and reported below
+                differing, largest = wd.difference(shot[0], expected)
+                wd.write_png(os.path.join(work, "window_%02d.png" % n), shot[0])
+                print('step %2d %-18s keys "%s" %dx%d: %s %.1f ms; %d pixels differ (largest %d), settled in %.2f s'
+                      % (n, label, keys, size[0], size[1], frame[4], frame[5], differing, largest,
+                         time.monotonic() - t0))
+                if differing > allowed:
+                    failures.append("step %d (%s): %d pixels differ from --keys \"%s\" --size %dx%d (largest by %d);"
+                                    " see window_%02d.png and offline_%02d.png"
+                                    % (n, label, differing, keys, size[0], size[1], largest, n, n))
+                if actions == [("key", "b")] and frame[4] != "reshade":
+                    failures.append("step %d: B rasterised again instead of re-shading" % n)
+                if n > 0 and actions[-1][0] == "key" and made != 1:
+                    failures.append("step %d (%s): %d frames instead of 1" % (n, label, made))
+            status = win.close("Escape")
+            if status != 0:
+                failures.append("Esc: chapter-08 did not exit cleanly (status %s)" % status)
+        finally:
+            win.kill()
+            for f in expected_images:
+                f.cancel()
+            pool.shutdown(wait=True)
+    print("%d steps in %.1f s; screenshots in %s" % (len(plan()), time.monotonic() - started, work))
+    for f in failures:
+        print("FAILED: " + f)
+    return 1 if failures else 0
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--program", required=True, help="the chapter-08 binary")
+    parser.add_argument("--work", required=True, help="folder for screenshots and offline images (emptied)")
+    parser.add_argument("--assets", default="", help="the assets folder (default: the program's)")
+    a = parser.parse_args()
+    shutil.rmtree(a.work, ignore_errors=True)
+    os.makedirs(a.work)
+
+    def too_long(*_):
+        raise wd.Failure("hard limit of %d s reached" % HARD_LIMIT_S)
+    signal.signal(signal.SIGALRM, too_long)
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))  # so that Xvfb is stopped on the way out
+    signal.alarm(HARD_LIMIT_S)
+    try:
+        return run(a.program, a.work, a.assets)
+    except wd.Unavailable as e:
+        print("SKIPPED: " + str(e))
+        return 77
+    except wd.Failure as e:
+        print("FAILED: " + str(e))
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
