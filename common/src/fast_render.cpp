@@ -141,8 +141,10 @@ struct DrawnTri {
     std::int32_t object;      ///< index into Scene::objects
     std::int32_t triangle;    ///< index into the mesh's triangles
     std::int32_t face;        ///< flat shading: its Face in the chunk
-    std::int32_t position[3]; ///< its corners' (renumbered) positions
-    std::int32_t normal[3];   ///< its corners' (renumbered) normals, −1 for none
+    /// Phong shading: its corners' camera-space positions and unit normals (zero for none),
+    /// xyz a corner. Copied here in mesh order, where the vertex arrays are read in order:
+    /// shading, which meets the triangles in scan order, then reads nothing else of them.
+    float corner_p[9], corner_n[9];
     float inv_w[3];           ///< its corners' 1/w
     float zdx_f;              ///< the depth's step per pixel, as the scan loop steps it
     double zb, zdx, zdy;      ///< depth plane, relative to the first vertex
@@ -213,21 +215,12 @@ struct ShadeObject {
 /// of the shading loop.
 struct RowScratch {
     std::vector<std::int32_t> x, id;
-    std::vector<std::uint16_t> xb;
     std::vector<std::int32_t> sub_x, sub_id;
-    std::vector<std::uint16_t> sub_xb;
     std::vector<float> px, py, pz, nx, ny, nz, ar, ag, ab;
     std::vector<float> ox, oy, oz, cr, cg, cb;
     std::vector<float> view, flag;  ///< 0 or 1: floats, so every mask of the loop is a float compare's
     std::vector<float> ndl, cs;  ///< per light, `capacity` floats each
     std::vector<float> band_depth;  ///< the depth buffer of the band being scanned (stays in cache)
-    /// The weight planes of the band's drawn triangles, set up when a pixel first shows one
-    /// (slot: the chunk's offset plus the place in its bin), and which slots are set up.
-    std::vector<WeightPlanes> planes;
-    std::vector<std::uint8_t> planes_ready;
-    std::vector<std::uint32_t> chunk_offset;
-    int planes_band = -1;           ///< the band `planes` belongs to
-    const void* planes_frame = nullptr;
     int capacity = 0;
     int light_capacity = 0;
 
@@ -238,7 +231,6 @@ struct RowScratch {
             capacity = width;
             for (auto* v : {&x, &id, &sub_x, &sub_id}) v->resize(width);
             for (auto* v : {&view, &flag}) v->resize(width);
-            for (auto* v : {&xb, &sub_xb}) v->resize(width);
             for (auto* v : {&px, &py, &pz, &nx, &ny, &nz, &ar, &ag, &ab, &ox, &oy, &oz, &cr, &cg, &cb})
                 v->resize(width);
             light_capacity = 0;
@@ -270,7 +262,10 @@ struct FastFrameData {
     /// chunk's bin of the pixel's band below — or −1; valid in [row_lo, row_hi) of its row only,
     /// which is all that is cleared (as spans reach out), so that background costs nothing.
     std::vector<std::int32_t> vis;
-    std::vector<std::uint16_t> span_x;  ///< per pixel: first pixel of its triangle's span in the row
+    /// Per pixel: the weights of its triangle there, before the perspective divide, as the
+    /// scan steps them (one array a corner). Written with the visibility buffer, while the
+    /// triangle's planes are at hand, so that shading sets up no triangle again.
+    std::vector<float> bx, by, bz;
     std::vector<std::int32_t> row_lo, row_hi;  ///< per row: the columns any span reached
     std::vector<RowScratch> scratch;    ///< per thread
     std::vector<long long> band_pixels, band_fragments, band_shaded, band_powf;
@@ -650,13 +645,18 @@ LitColor flat_face(const ShadingContext& context, const ObjectFrame& of, const F
     return light_point(context, (position[0] + position[1] + position[2]) / 3.0f, face_normal(position));
 }
 
-/// The corners' vertex indices of a drawn triangle.
-void set_corners(const FastMesh& m, int object, int t, DrawnTri& d) {
+/// What a drawn triangle says of its corners: which triangle it is and, for Phong shading,
+/// their camera-space positions and normals.
+void set_corners(const FastMesh& m, const ObjectFrame& of, bool phong, int object, int t, DrawnTri& d) {
     d.object = object;
     d.triangle = t;
+    if (!phong) return;
     for (std::size_t k = 0; k < 3; ++k) {
-        d.position[k] = m.positions[static_cast<std::size_t>(t)][k];
-        d.normal[k] = m.normals[static_cast<std::size_t>(t)][k];
+        const Vec4& p = of.camera[static_cast<std::size_t>(m.positions[static_cast<std::size_t>(t)][k])];
+        const int normal = m.normals[static_cast<std::size_t>(t)][k];
+        const Vec4 n = normal >= 0 ? of.normal[static_cast<std::size_t>(normal)] : Vec4{0, 0, 0, 0};
+        d.corner_p[3 * k] = p.x, d.corner_p[3 * k + 1] = p.y, d.corner_p[3 * k + 2] = p.z;
+        d.corner_n[3 * k] = n.x, d.corner_n[3 * k + 1] = n.y, d.corner_n[3 * k + 2] = n.z;
     }
 }
 
@@ -718,7 +718,7 @@ void slow_triangle(const TriangleJob& job, int object, int t, Chunk& chunk, Edge
         if (job.options.raster.cull == CullMode::back && a > 0.0) continue;
         build_edge_buffer(p, job.height, EdgeStepping::direct, bits, edges);
         DrawnTri d;
-        set_corners(fm, object, t, d);
+        set_corners(fm, of, job.options.shading == ShadingMode::phong, object, t, d);
         const ScreenPlane z = depth_plane(p, {v[0].depth, v[1].depth, v[2].depth}, a);
         d.zb = z.base, d.zdx = z.dx, d.zdy = z.dy;
         d.zdx_f = static_cast<float>(z.dx);
@@ -747,14 +747,92 @@ enum TriangleClass : std::int32_t {
     survives = 0, degenerate_area = 1, scene_culled = 2, back_culled = 3, box_empty = 4, needs_slow_path = 5,
 };
 
-/// The cull tests of `n` triangles at once (vectorised: gathers of their corners), in the
-/// order the scalar path applies them: off the fixed-point path, zero area, culled by the
-/// scene, a back face of a closed mesh, a box that holds no pixel centre.
+/// A block of triangles through the cull pass: per triangle its TriangleClass and the
+/// columns [c0, c1) and rows [r0, r1) its box can fill (valid on the fixed-point path).
+struct ClassifiedBlock {
+    static constexpr int size = 1024;
+    std::array<std::int32_t, size> classes, c0, c1, r0, r1;
+    std::array<std::int32_t, size> i0, i1, i2;  ///< the corners' positions, one array a corner
+    std::array<std::int32_t, size> kept;  ///< the triangles that go on (set up or slow path), in order
+    /// Per kept triangle (in the order of `kept`): the covered centres of a box of at most
+    /// 2 × 2 centres (bit row·columns + column), or −1 when not computed (see small_box_mask()).
+    std::array<std::int32_t, size> small_mask;
+};
+
+/// One edge's test at the four centres (px0 | px1, py0 | py1) of small_box_mask().
+[[gnu::always_inline]] inline void edge_holds(std::int32_t ax, std::int32_t ay, std::int32_t bx, std::int32_t by, std::int32_t clockwise,
+                       std::int32_t px0, std::int32_t px1, std::int32_t py0, std::int32_t py1, std::int32_t& in00,
+                       std::int32_t& in10, std::int32_t& in01, std::int32_t& in11) {
+    // Conditions as 0/1 integers by selects: GCC does not vectorise the loop when the
+    // bools of several compares are combined.
+    const std::int32_t dx = bx - ax, dy = by - ay;
+    const std::int32_t horizontal = dy == 0 ? 1 : 0, goes_down = dy > 0 ? 1 : 0;
+    // Walked downwards, f keeps its sign; walked upwards, the edge is flipped: −f.
+    const std::int32_t sign = goes_down * 2 - 1;
+    const std::int32_t left = goes_down == clockwise ? 0 : 1;  // inside: f ≥ 0 on a left edge, f < 0 on a right one
+    const std::int32_t tx = 2 * ax, ty = 2 * ay;
+    const std::int32_t f00 = sign * ((px0 - tx) * dy - (py0 - ty) * dx);
+    const std::int32_t f10 = sign * ((px1 - tx) * dy - (py0 - ty) * dx);
+    const std::int32_t f01 = sign * ((px0 - tx) * dy - (py1 - ty) * dx);
+    const std::int32_t f11 = sign * ((px1 - tx) * dy - (py1 - ty) * dx);
+    in00 &= horizontal | ((f00 >= 0 ? 1 : 0) == left ? 1 : 0);
+    in10 &= horizontal | ((f10 >= 0 ? 1 : 0) == left ? 1 : 0);
+    in01 &= horizontal | ((f01 >= 0 ? 1 : 0) == left ? 1 : 0);
+    in11 &= horizontal | ((f11 >= 0 ? 1 : 0) == left ? 1 : 0);
+}
+
+/// The covered centres of a triangle on the grid whose box holds at most 2 × 2 centres
+/// (columns [c0, c0 + columns), rows [r0, r0 + rows)) and which spans less than 2^12 grid
+/// units each way (16 pixels at 8 sub-pixel bits), or −1 for any other: covered_centres()
+/// without its branches, so that the cull pass computes it for a whole block at once. For an
+/// edge from a to b, with f = (c − 2a) × (b − a) at the centre c on the doubled grid,
+/// walk_edge()'s rule is: walked downwards (or flipped, which negates f), a centre is inside
+/// a right edge when f < 0 and inside a left edge when f ≥ 0; a horizontal edge holds every
+/// centre. With those extents and at most 10 sub-pixel bits, |c − 2a| < 2^14 and
+/// |b − a| < 2^12, so f fits in 32 bits; any other triangle is computed on zeros.
+[[gnu::always_inline]] inline std::int32_t small_box_mask(std::int32_t ax, std::int32_t ay, std::int32_t bx, std::int32_t by,
+                                   std::int32_t cx, std::int32_t cy, std::int32_t c0, std::int32_t columns,
+                                   std::int32_t r0, std::int32_t rows, int bits) {
+    const std::int32_t S = 1 << bits, reach = 1 << 12;
+    const std::int32_t spans_x = std::max(std::max(ax, bx), cx) - std::min(std::min(ax, bx), cx);
+    const std::int32_t spans_y = std::max(std::max(ay, by), cy) - std::min(std::min(ay, by), cy);
+    const std::int32_t small = (columns > 0) & (rows > 0) & (columns <= 2) & (rows <= 2) & (bits <= 10) &
+                               (spans_x >= 0) & (spans_x < reach) & (spans_y >= 0) & (spans_y < reach);
+    // Relative to the first corner, so that nothing overflows.
+    const std::int32_t x1 = small ? bx - ax : 0, x2 = small ? cx - ax : 0;
+    const std::int32_t y1 = small ? by - ay : 0, y2 = small ? cy - ay : 0;
+    const std::int32_t clockwise = x1 * y2 - x2 * y1 > 0 ? 1 : 0;
+    // The doubled-grid centres of columns c0, c0 + 1 and rows r0, r0 + 1, relative to twice
+    // the first corner.
+    const std::int32_t px0 = small ? (2 * c0 + 1) * S - 2 * ax : 0, px1 = px0 + 2 * S;
+    const std::int32_t py0 = small ? (2 * r0 + 1) * S - 2 * ay : 0, py1 = py0 + 2 * S;
+    std::int32_t in00 = 1, in10 = 1, in01 = 1, in11 = 1;  // in<column><row>
+    edge_holds(0, 0, x1, y1, clockwise, px0, px1, py0, py1, in00, in10, in01, in11);
+    edge_holds(x1, y1, x2, y2, clockwise, px0, px1, py0, py1, in00, in10, in01, in11);
+    edge_holds(x2, y2, 0, 0, clockwise, px0, px1, py0, py1, in00, in10, in01, in11);
+    // Bit row·columns + column, within the box.
+    const std::int32_t wide = columns == 2, tall = rows == 2;
+    const std::int32_t mask = in00 + (in10 & wide) * 2 + (in01 & tall) * (wide ? 4 : 2) + (in11 & wide & tall) * 8;
+    return small ? mask : -1;
+}
+
+/// The cull tests of `n` ≤ ClassifiedBlock::size triangles at once (vectorised: gathers of
+/// their corners), in the order the scalar path applies them: off the fixed-point path,
+/// zero area, culled by the scene, a back face of a closed mesh, a box that holds no pixel
+/// centre.
 MOTOR_VECTOR_CLONES void classify_triangles(const ObjectFrame::ScreenPoint* __restrict screen,
                                             const std::array<int, 3>* __restrict corners, int n, int bits, int width,
                                             int height, std::int32_t scene_cull, std::int32_t cull_back,
                                             std::int32_t back_positive, std::int32_t cull_small,
-                                            std::int32_t* __restrict out) {
+                                            ClassifiedBlock& block) {
+    std::int32_t* __restrict out = block.classes.data();
+    std::int32_t* __restrict box_c0 = block.c0.data();
+    std::int32_t* __restrict box_c1 = block.c1.data();
+    std::int32_t* __restrict box_r0 = block.r0.data();
+    std::int32_t* __restrict box_r1 = block.r1.data();
+    std::int32_t* __restrict corner0 = block.i0.data();
+    std::int32_t* __restrict corner1 = block.i1.data();
+    std::int32_t* __restrict corner2 = block.i2.data();
     const std::int32_t S = 1 << bits, shift = bits + 1;
 #pragma omp simd
     for (int i = 0; i < n; ++i) {
@@ -779,7 +857,135 @@ MOTOR_VECTOR_CLONES void classify_triangles(const ObjectFrame::ScreenPoint* __re
         k = zero ? degenerate_area : k;
         k = all_fast ? k : needs_slow_path;
         out[i] = k;
+        box_c0[i] = c0, box_c1[i] = c1, box_r0[i] = r0, box_r1[i] = r1;
+        corner0[i] = i0, corner1[i] = i1, corner2[i] = i2;
     }
+}
+
+/// The covered centres of the block's kept triangles whose box holds at most 2 × 2 centres
+/// (small_box_mask(), all at once in a vector loop), in `small_mask`, in the order of `kept`.
+MOTOR_VECTOR_CLONES void small_box_masks(const ObjectFrame::ScreenPoint* __restrict screen, int count, int bits,
+                                         ClassifiedBlock& block) {
+    const std::int32_t* __restrict kept = block.kept.data();
+    const std::int32_t* __restrict classes = block.classes.data();
+    const std::int32_t* __restrict c0s = block.c0.data();
+    const std::int32_t* __restrict c1s = block.c1.data();
+    const std::int32_t* __restrict r0s = block.r0.data();
+    const std::int32_t* __restrict r1s = block.r1.data();
+    // The corners one array each: GCC gathers from these, not through std::array<int, 3>.
+    const std::int32_t* __restrict corner0 = block.i0.data();
+    const std::int32_t* __restrict corner1 = block.i1.data();
+    const std::int32_t* __restrict corner2 = block.i2.data();
+    std::int32_t* __restrict out = block.small_mask.data();
+#pragma omp simd
+    for (int j = 0; j < count; ++j) {
+        const int i = kept[j];
+        const int i0 = corner0[i], i1 = corner1[i], i2 = corner2[i];
+        const std::int32_t c0 = c0s[i], r0 = r0s[i];
+        const std::int32_t mask = small_box_mask(screen[i0].gx, screen[i0].gy, screen[i1].gx, screen[i1].gy,
+                                                 screen[i2].gx, screen[i2].gy, c0, c1s[i] - c0, r0, r1s[i] - r0, bits);
+        out[j] = classes[i] == survives ? mask : -1;
+    }
+}
+
+/// Sets up a triangle that survived the cull pass on the fixed-point path: its covered
+/// centres when its box is small (dropping it when it covers none), its depth plane, and
+/// its copies in the bins of the bands it reaches.
+void setup_triangle(const TriangleJob& job, const ObjectFrame& of, const FastMesh& fm, int o, int t,
+                    const ClassifiedBlock& block, int j, Chunk& chunk) {
+    const int bits = job.bits;
+    const bool flat = job.options.shading == ShadingMode::flat;
+    const bool perspective_depth = job.kind == ProjectionKind::perspective;
+    const float scale = static_cast<float>(1 << bits);
+    const ObjectFrame::ScreenPoint* screen = of.screen.data();
+    const std::array<int, 3>& ix = fm.positions[static_cast<std::size_t>(t)];
+    const ObjectFrame::ScreenPoint& a = screen[ix[0]];
+    const ObjectFrame::ScreenPoint& b = screen[ix[1]];
+    const ObjectFrame::ScreenPoint& c = screen[ix[2]];
+    const std::int32_t xs[3] = {a.gx, b.gx, c.gx}, ys[3] = {a.gy, b.gy, c.gy};
+    const std::int64_t area = grid_area(xs, ys);
+    const auto at = static_cast<std::size_t>(block.kept[static_cast<std::size_t>(j)]);
+    const int c0 = block.c0[at], c1 = block.c1[at], r0 = block.r0[at], r1 = block.r1[at];
+    const std::int32_t small_mask = block.small_mask[static_cast<std::size_t>(j)];
+    const int columns = c1 - c0, rows = r1 - r0;
+    std::int32_t how = edge_walk;
+    std::uint32_t mask = 0;
+    if (columns > 0 && rows > 0 && columns <= 8 && columns * rows <= 32) {
+        // A small box: its few centres tested here, once, with the scan's own rule.
+        // None covered is the exact form of the box test: nothing to set up.
+        mask = small_mask >= 0 ? static_cast<std::uint32_t>(small_mask)
+                               : covered_centres(xs, ys, area > 0, bits, c0, columns, r0, rows);
+        if (mask == 0 && job.fast.cull_small) {
+            ++chunk.counts.culled_small;
+            return;
+        }
+        how = covered_mask;
+    }
+    ++chunk.stats.drawn;
+    DrawnTri d;
+    set_corners(fm, of, job.options.shading == ShadingMode::phong, o, t, d);
+    for (int k = 0; k < 3; ++k) d.x[k] = xs[k], d.y[k] = ys[k];
+    const std::array<float, 3> depth{a.depth, b.depth, c.depth};
+    for (std::size_t k = 0; k < 3; ++k)
+        d.inv_w[k] = perspective_depth ? depth[k] : of.inv_w[static_cast<std::size_t>(ix[k])];
+    // The area in pixels², as signed_double_area() gives it: exact, a power-of-two rescaling.
+    const ScreenPlane z = depth_plane(grid_corners(xs, ys, scale), depth,
+                                      static_cast<double>(area) / (double(scale) * double(scale)));
+    d.zb = z.base, d.zdx = z.dx, d.zdy = z.dy;
+    d.zdx_f = static_cast<float>(z.dx);
+    d.c0 = c0, d.c1 = std::max(c0, c1);
+    d.r0 = r0, d.r1 = std::max(r0, r1);
+    d.how = how;
+    d.mask = mask;
+    d.clockwise = area > 0;
+    d.face = -1;
+    if (flat) {
+        ++chunk.stats.vertices_lit;
+        d.face = static_cast<std::int32_t>(chunk.faces.size());
+        chunk.faces.push_back({o, t, flat_face(job.contexts[static_cast<std::size_t>(o)], of, fm, t)});
+    }
+    add_to_bins(chunk, d, job.band_rows);
+}
+
+/// How many kept triangles ahead the triangle stage asks for the corners it will copy (and
+/// twice as far ahead for their normals' indices, which the cull pass did not read).
+constexpr int prefetch_ahead = 8;
+
+/// Asks the cache for a triangle's camera-space corners and normals, which set_corners()
+/// will copy: on a dense mesh few triangles survive the cull pass, so these reads are
+/// sparse, and without a prefetch each is a cache miss the loop waits for.
+inline void prefetch_corners(const ObjectFrame& of, const FastMesh& fm, int t) {
+    for (std::size_t k = 0; k < 3; ++k) {
+        __builtin_prefetch(&of.camera[static_cast<std::size_t>(fm.positions[static_cast<std::size_t>(t)][k])]);
+        const int n = fm.normals[static_cast<std::size_t>(t)][k];
+        if (n >= 0) __builtin_prefetch(&of.normal[static_cast<std::size_t>(n)]);
+    }
+}
+
+/// Counts the culled triangles of a classified block by class (a vector loop), and lists the
+/// others (to set up, or for the slow path) in order, without a branch per triangle.
+/// Returns how many it listed.
+int keep_survivors(ClassifiedBlock& block, int n, Chunk& chunk) {
+    const std::int32_t* classes = block.classes.data();
+    std::int32_t degenerate = 0, scene = 0, back = 0, small = 0;
+#pragma omp simd reduction(+ : degenerate, scene, back, small)
+    for (int i = 0; i < n; ++i) {
+        const std::int32_t k = classes[i];
+        degenerate += k == degenerate_area;
+        scene += k == scene_culled;
+        back += k == back_culled;
+        small += k == box_empty;
+    }
+    chunk.stats.degenerate += degenerate;
+    chunk.stats.culled += scene + back;
+    chunk.counts.culled_back += back;
+    chunk.counts.culled_small += small;
+    int count = 0;
+    for (int i = 0; i < n; ++i) {
+        block.kept[static_cast<std::size_t>(count)] = i;
+        count += (classes[i] == survives) | (classes[i] == needs_slow_path);
+    }
+    return count;
 }
 
 /// Culls and sets up the triangles of one chunk, in order, and bins them to bands.
@@ -792,11 +998,9 @@ void triangle_stage(const TriangleJob& job, Chunk& chunk) {
     chunk.bins.resize(static_cast<std::size_t>(job.bands));
     for (auto& bin : chunk.bins) bin.clear();
     EdgeBuffer edges;
+    ClassifiedBlock classified;
     const int bits = job.bits;
-    const bool flat = job.options.shading == ShadingMode::flat;
     const bool scene_cull = job.options.raster.cull == CullMode::back;
-    const bool perspective_depth = job.kind == ProjectionKind::perspective;
-    const float scale = static_cast<float>(1 << bits);
     for (std::size_t o = 0; o < job.objects->size(); ++o) {
         const ObjectFrame& of = (*job.objects)[o];
         const FastMesh& fm = job.fast_scene->meshes[o];
@@ -812,82 +1016,30 @@ void triangle_stage(const TriangleJob& job, Chunk& chunk) {
         const bool cull_back = of.cull_back;
         const bool back_positive = of.back_is_positive;
         const ObjectFrame::ScreenPoint* screen = of.screen.data();
-        constexpr long long block = 1024;
-        std::array<std::int32_t, block> classes;
-        for (long long g = begin; g < end; ++g) {
-            const int t = static_cast<int>(g - first);
-            const long long in_block = (g - begin) % block;
-            if (in_block == 0)
-                classify_triangles(screen, fm.positions.data() + t, static_cast<int>(std::min(block, end - g)), bits,
-                                   job.width, job.height, scene_cull, cull_back, back_positive, job.fast.cull_small,
-                                   classes.data());
-            switch (classes[static_cast<std::size_t>(in_block)]) {
-                case survives:
-                    break;
-                case degenerate_area:
-                    ++chunk.stats.degenerate;
-                    continue;
-                case scene_culled:
-                    ++chunk.stats.culled;
-                    continue;
-                case back_culled:
-                    ++chunk.stats.culled;
-                    ++chunk.counts.culled_back;
-                    continue;
-                case box_empty:
-                    ++chunk.counts.culled_small;
-                    continue;
-                default:
+        constexpr long long block = ClassifiedBlock::size;
+        // Blocks of triangles classified at once; then the block's survivors one by one (the
+        // culled ones are only counted: a branch per culled triangle, taken at random, costs
+        // more than the test itself).
+        for (long long block_begin = begin; block_begin < end; block_begin += block) {
+            const int n = static_cast<int>(std::min(block, end - block_begin));
+            classify_triangles(screen, fm.positions.data() + (block_begin - first), n, bits, job.width, job.height,
+                               scene_cull, cull_back, back_positive, job.fast.cull_small, classified);
+            const int kept_count = keep_survivors(classified, n, chunk);
+            small_box_masks(screen, kept_count, bits, classified);
+            for (int j = 0; j < kept_count; ++j) {
+                const int base = static_cast<int>(block_begin - first);
+                if (j + 2 * prefetch_ahead < kept_count)
+                    __builtin_prefetch(&fm.normals[static_cast<std::size_t>(
+                        base + classified.kept[static_cast<std::size_t>(j + 2 * prefetch_ahead)])]);
+                if (j + prefetch_ahead < kept_count)
+                    prefetch_corners(of, fm, base + classified.kept[static_cast<std::size_t>(j + prefetch_ahead)]);
+                const int i = classified.kept[static_cast<std::size_t>(j)];
+                const int t = static_cast<int>(block_begin + i - first);
+                if (classified.classes[static_cast<std::size_t>(i)] == needs_slow_path)
                     slow_triangle(job, static_cast<int>(o), t, chunk, edges);
-                    continue;
+                else
+                    setup_triangle(job, of, fm, static_cast<int>(o), t, classified, j, chunk);
             }
-            const std::array<int, 3>& ix = fm.positions[static_cast<std::size_t>(t)];
-            const ObjectFrame::ScreenPoint& a = screen[ix[0]];
-            const ObjectFrame::ScreenPoint& b = screen[ix[1]];
-            const ObjectFrame::ScreenPoint& c = screen[ix[2]];
-            const std::int32_t xs[3] = {a.gx, b.gx, c.gx}, ys[3] = {a.gy, b.gy, c.gy};
-            const std::int64_t area = grid_area(xs, ys);
-            const int c0 = grid_first_centre(std::min({xs[0], xs[1], xs[2]}), bits, 0, job.width);
-            const int c1 = grid_first_centre(std::max({xs[0], xs[1], xs[2]}), bits, 0, job.width);
-            const int r0 = grid_first_centre(std::min({ys[0], ys[1], ys[2]}), bits, 0, job.height);
-            const int r1 = grid_first_centre(std::max({ys[0], ys[1], ys[2]}), bits, 0, job.height);
-            const int columns = c1 - c0, rows = r1 - r0;
-            std::int32_t how = edge_walk;
-            std::uint32_t mask = 0;
-            if (columns > 0 && rows > 0 && columns <= 8 && columns * rows <= 32) {
-                // A small box: its few centres tested here, once, with the scan's own rule.
-                // None covered is the exact form of the box test: nothing to set up.
-                mask = covered_centres(xs, ys, area > 0, bits, c0, columns, r0, rows);
-                if (mask == 0 && job.fast.cull_small) {
-                    ++chunk.counts.culled_small;
-                    continue;
-                }
-                how = covered_mask;
-            }
-            ++chunk.stats.drawn;
-            DrawnTri d;
-            set_corners(fm, static_cast<int>(o), t, d);
-            for (int k = 0; k < 3; ++k) d.x[k] = xs[k], d.y[k] = ys[k];
-            const std::array<float, 3> depth{a.depth, b.depth, c.depth};
-            for (std::size_t k = 0; k < 3; ++k)
-                d.inv_w[k] = perspective_depth ? depth[k] : of.inv_w[static_cast<std::size_t>(ix[k])];
-            // The area in pixels², as signed_double_area() gives it: exact, a power-of-two rescaling.
-            const ScreenPlane z = depth_plane(grid_corners(xs, ys, scale), depth,
-                                              static_cast<double>(area) / (double(scale) * double(scale)));
-            d.zb = z.base, d.zdx = z.dx, d.zdy = z.dy;
-            d.zdx_f = static_cast<float>(z.dx);
-            d.c0 = c0, d.c1 = std::max(c0, c1);
-            d.r0 = r0, d.r1 = std::max(r0, r1);
-            d.how = how;
-            d.mask = mask;
-            d.clockwise = area > 0;
-            d.face = -1;
-            if (flat) {
-                ++chunk.stats.vertices_lit;
-                d.face = static_cast<std::int32_t>(chunk.faces.size());
-                chunk.faces.push_back({static_cast<std::int32_t>(o), t, flat_face(job.contexts[o], of, fm, t)});
-            }
-            add_to_bins(chunk, d, job.band_rows);
         }
     }
 }
@@ -955,23 +1107,13 @@ inline void for_each_span(const DrawnTri& t, const Chunk& chunk, int bits, int y
 
 // ---- shading ----------------------------------------------------------------------------------
 
-/// The perspective-correct weights at the pixels of one run of a row (one triangle, one span
-/// start), exactly as scan_triangle() steps them from the span's first pixel.
-struct RunWeights {
-    glm::vec3 b0{0.0f}, b_dx{0.0f};
-    bool perspective = true;
-    RunWeights(const WeightPlanes& w, int y, int x_begin, bool persp) : perspective(persp) {
-        const double rx = x_begin + 0.5 - w.p0x, ry = y + 0.5 - w.p0y;
-        b0 = glm::vec3(w.wb[0] + w.wdx[0] * rx + w.wdy[0] * ry, w.wb[1] + w.wdx[1] * rx + w.wdy[1] * ry,
-                       w.wb[2] + w.wdx[2] * rx + w.wdy[2] * ry);
-        b_dx = glm::vec3(w.bdx[0], w.bdx[1], w.bdx[2]);
-    }
-    glm::vec3 at(int x, int x_begin) const {
-        const float k = static_cast<float>(x - x_begin);
-        const glm::vec3 b = b0 + b_dx * k;
-        return perspective ? b / (b.x + b.y + b.z) : b;
-    }
-};
+/// The weights of the triangle seen at pixel `at` of the frame, as scan_triangle() hands
+/// them to its fragment: stepped from the span's start (stored by the scan), then divided
+/// by their sum for perspective-correct weights.
+inline glm::vec3 stored_weights(const FastFrameData& F, std::size_t at, bool perspective) {
+    const glm::vec3 b(F.bx[at], F.by[at], F.bz[at]);
+    return perspective ? b / (b.x + b.y + b.z) : b;
+}
 
 /// Half an ulp of a colour channel whose exponent field is `e`, over which a positive term
 /// changes nothing: the cosine below which κ_E·L·cos^ρ (powf's error and the product's
@@ -1140,6 +1282,12 @@ MOTOR_VECTOR_CLONES void phong_pass(const PhongKernel& K, int l0, int n, RowScra
         } else {
             view_[i] = view;
         }
+        if constexpr (Last) {
+            // The colour as glm::clamp(c, 0, 1) leaves it: min(max(c, 0), 1), in glm's
+            // order of operands (a NaN stays a NaN).
+            cr = cr < 0.0f ? 0.0f : cr, cg = cg < 0.0f ? 0.0f : cg, cb = cb < 0.0f ? 0.0f : cb;
+            cr = 1.0f < cr ? 1.0f : cr, cg = 1.0f < cg ? 1.0f : cg, cb = 1.0f < cb ? 1.0f : cb;
+        }
         cr_[i] = cr, cg_[i] = cg, cb_[i] = cb;
         flag_[i] = flag;
     }
@@ -1192,12 +1340,14 @@ struct ShadeJob {
     bool perspective;
 };
 
-/// Phong shading's inputs at `count` consecutive pixels of one run, from the first at
-/// k = k0 pixels past the span's start: the weights stepped as scan_triangle() steps them,
-/// then position and normal interpolated (interpolate()), into the row's arrays from `at`.
+/// Phong shading's inputs at `count` consecutive pixels of one run (one triangle), from
+/// the weights the scan stored there (`B*`: the run's first pixel in the frame's arrays):
+/// the perspective divide, then position and normal interpolated (interpolate()), into the
+/// row's arrays from `at`.
 template <bool Perspective>
-MOTOR_VECTOR_CLONES void interpolate_run(const float* __restrict P, const float* __restrict N, glm::vec3 b0,
-                                         glm::vec3 b_dx, int k0, int count, RowScratch& s, int at) {
+MOTOR_VECTOR_CLONES void interpolate_run(const float* __restrict P, const float* __restrict N,
+                                         const float* __restrict Bx, const float* __restrict By,
+                                         const float* __restrict Bz, int count, RowScratch& s, int at) {
     float* __restrict px = s.px.data() + at;
     float* __restrict py = s.py.data() + at;
     float* __restrict pz = s.pz.data() + at;
@@ -1206,11 +1356,9 @@ MOTOR_VECTOR_CLONES void interpolate_run(const float* __restrict P, const float*
     float* __restrict nz = s.nz.data() + at;
     const float p0 = P[0], p1 = P[1], p2 = P[2], p3 = P[3], p4 = P[4], p5 = P[5], p6 = P[6], p7 = P[7], p8 = P[8];
     const float n0 = N[0], n1 = N[1], n2 = N[2], n3 = N[3], n4 = N[4], n5 = N[5], n6 = N[6], n7 = N[7], n8 = N[8];
-    const float bx0 = b0.x, by0 = b0.y, bz0 = b0.z, dx = b_dx.x, dy = b_dx.y, dz = b_dx.z;
 #pragma omp simd
     for (int j = 0; j < count; ++j) {
-        const float k = static_cast<float>(k0 + j);
-        float bx = bx0 + dx * k, by = by0 + dy * k, bz = bz0 + dz * k;
+        float bx = Bx[j], by = By[j], bz = Bz[j];
         if constexpr (Perspective) {
             const float sum = bx + by + bz;
             bx = bx / sum, by = by / sum, bz = bz / sum;
@@ -1224,44 +1372,24 @@ MOTOR_VECTOR_CLONES void interpolate_run(const float* __restrict P, const float*
     }
 }
 
-/// Shades pixels (x[i], row y, of band `band`) showing drawn triangles id[i] of one object,
-/// whose spans start at xb[i]; writes their clamped colours into `out` (the row of the
-/// target). Pixels of one run (the same triangle and span) share the run's weights and corners.
+/// Shades pixels (x[i], row y, of band `band`) showing drawn triangles id[i] of one object;
+/// writes their clamped colours into `out` (the row of the target). The pixels of one run
+/// (the same triangle, side by side) share its corners; their weights are the ones the scan
+/// stored.
 template <ShadingMode Mode, bool Vector>
 void shade_list_as(const ShadeJob& job, const ShadeObject& so, int band, int y, int n, const std::int32_t* xs,
-                   const std::int32_t* ids, const std::uint16_t* xbs, RowScratch& s, glm::vec3* out,
-                   long long& powf_calls) {
+                   const std::int32_t* ids, RowScratch& s, glm::vec3* out, long long& powf_calls) {
     const FastFrameData& F = *job.frame;
     const bool textured_object = so.texture != nullptr;
     const Mesh& mesh = so.object->mesh;
     const ObjectFrame& of = *so.frame;
-    if (s.planes_band != band || s.planes_frame != &F) {
-        // A new band: its triangles' slots, none set up yet.
-        s.planes_band = band;
-        s.planes_frame = &F;
-        s.chunk_offset.resize(F.chunks.size());
-        std::size_t slots = 0;
-        for (std::size_t c = 0; c < F.chunks.size(); ++c) {
-            s.chunk_offset[c] = static_cast<std::uint32_t>(slots);
-            slots += F.chunks[c].bins[static_cast<std::size_t>(band)].size();
-        }
-        if (s.planes.size() < slots) s.planes.resize(slots);
-        s.planes_ready.assign(slots, 0);
-    }
+    const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(F.width);
     for (int i = 0; i < n;) {
         const std::int32_t id = ids[i];
-        const int xb = xbs[i];
         int end = i + 1;
-        while (end < n && ids[end] == id && xbs[end] == xb) ++end;
+        while (end < n && ids[end] == id && xs[end] == xs[end - 1] + 1) ++end;
         const Chunk& chunk = F.chunk_of(id);
         const DrawnTri& t = F.drawn(band, id);
-        const std::size_t slot = s.chunk_offset[static_cast<std::size_t>(id >> FastFrameData::chunk_shift)] +
-                                 static_cast<std::size_t>(id & FastFrameData::local_mask);
-        if (!s.planes_ready[slot]) {
-            s.planes[slot] = planes_of(t, chunk, F.bits, job.perspective);
-            s.planes_ready[slot] = 1;
-        }
-        const RunWeights w(s.planes[slot], y, xb, job.perspective);
         const Triangle* tri = (textured_object || Mode == ShadingMode::gouraud)
                                   ? &mesh.triangles[static_cast<std::size_t>(t.triangle)]
                                   : nullptr;
@@ -1273,20 +1401,16 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int band, int y, 
             const auto& v = so.object->triangle_vertices[static_cast<std::size_t>(t.triangle)];
             for (std::size_t k = 0; k < 3; ++k) lit[k] = of.lit[static_cast<std::size_t>(v[k])];
         }
-        float P[9], N[9];
-        if constexpr (Mode == ShadingMode::phong) {
-            for (std::size_t k = 0; k < 3; ++k) {
-                const Vec4& p = of.camera[static_cast<std::size_t>(t.position[k])];
-                P[3 * k] = p.x, P[3 * k + 1] = p.y, P[3 * k + 2] = p.z;
-                const Vec4 nrm = t.normal[k] >= 0 ? of.normal[static_cast<std::size_t>(t.normal[k])] : Vec4{0, 0, 0, 0};
-                N[3 * k] = nrm.x, N[3 * k + 1] = nrm.y, N[3 * k + 2] = nrm.z;
-            }
-        }
+        const float* P = t.corner_p;
+        const float* N = t.corner_n;
         if constexpr (Mode == ShadingMode::phong && Vector) {
             // A long run of an untextured face: its pixels in one vector loop.
             if (end - i >= 8 && !textured) {
-                if (job.perspective) interpolate_run<true>(P, N, w.b0, w.b_dx, xs[i] - xb, end - i, s, i);
-                else interpolate_run<false>(P, N, w.b0, w.b_dx, xs[i] - xb, end - i, s, i);
+                const std::size_t at = row + static_cast<std::size_t>(xs[i]);
+                if (job.perspective)
+                    interpolate_run<true>(P, N, &F.bx[at], &F.by[at], &F.bz[at], end - i, s, i);
+                else
+                    interpolate_run<false>(P, N, &F.bx[at], &F.by[at], &F.bz[at], end - i, s, i);
                 if (textured_object)
                     for (; i < end; ++i) {
                         const auto j = static_cast<std::size_t>(i);
@@ -1297,7 +1421,7 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int band, int y, 
             }
         }
         for (; i < end; ++i) {
-            const glm::vec3 bary = w.at(xs[i], xb);
+            const glm::vec3 bary = stored_weights(F, row + static_cast<std::size_t>(xs[i]), job.perspective);
             const glm::vec3 albedo =
                 textured ? sample(*so.texture, interpolate_uv(uv, bary), job.sampler) : glm::vec3(1.0f);
             if constexpr (Mode == ShadingMode::flat) {
@@ -1335,27 +1459,26 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int band, int y, 
         const bool blinn = job.specular == SpecularModel::blinn_phong;
         if (blinn) textured_object ? phong_lights<true, true>(K, n, s) : phong_lights<true, false>(K, n, s);
         else textured_object ? phong_lights<false, true>(K, n, s) : phong_lights<false, false>(K, n, s);
+        // The last pass left the colours clamped; a flagged pixel's is made again.
         for (int i = 0; i < n; ++i) {
             const auto j = static_cast<std::size_t>(i);
-            const glm::vec3 c =
-                s.flag[j] > 0.0f ? replay(K, s, i, textured_object, powf_calls) : glm::vec3(s.cr[j], s.cg[j], s.cb[j]);
-            out[xs[i]] = glm::clamp(c, 0.0f, 1.0f);
+            out[xs[i]] = s.flag[j] > 0.0f ? glm::clamp(replay(K, s, i, textured_object, powf_calls), 0.0f, 1.0f)
+                                          : glm::vec3(s.cr[j], s.cg[j], s.cb[j]);
         }
     }
 }
 
 void shade_list(const ShadeJob& job, const ShadeObject& so, int band, int y, int n, const std::int32_t* xs,
-                const std::int32_t* ids, const std::uint16_t* xbs, RowScratch& s, glm::vec3* out,
-                long long& powf_calls) {
+                const std::int32_t* ids, RowScratch& s, glm::vec3* out, long long& powf_calls) {
     switch (job.mode) {
         case ShadingMode::flat:
-            return shade_list_as<ShadingMode::flat, false>(job, so, band, y, n, xs, ids, xbs, s, out, powf_calls);
+            return shade_list_as<ShadingMode::flat, false>(job, so, band, y, n, xs, ids, s, out, powf_calls);
         case ShadingMode::gouraud:
-            return shade_list_as<ShadingMode::gouraud, false>(job, so, band, y, n, xs, ids, xbs, s, out, powf_calls);
+            return shade_list_as<ShadingMode::gouraud, false>(job, so, band, y, n, xs, ids, s, out, powf_calls);
         case ShadingMode::phong:
             if (job.specialise)
-                return shade_list_as<ShadingMode::phong, true>(job, so, band, y, n, xs, ids, xbs, s, out, powf_calls);
-            return shade_list_as<ShadingMode::phong, false>(job, so, band, y, n, xs, ids, xbs, s, out, powf_calls);
+                return shade_list_as<ShadingMode::phong, true>(job, so, band, y, n, xs, ids, s, out, powf_calls);
+            return shade_list_as<ShadingMode::phong, false>(job, so, band, y, n, xs, ids, s, out, powf_calls);
     }
 }
 
@@ -1384,7 +1507,6 @@ void shade_row(const ShadeJob& job, const std::vector<ShadeObject>& objects, int
     const int band = y / F.band_rows;
     const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(F.width);
     const std::int32_t* vis = F.vis.data() + row;
-    const std::uint16_t* sx = F.span_x.data() + row;
     const int lo = F.row_lo[static_cast<std::size_t>(y)], hi = std::max(lo, F.row_hi[static_cast<std::size_t>(y)]);
     fill_background(out, lo, background);
     fill_background(out + hi, F.width - hi, background);
@@ -1397,13 +1519,12 @@ void shade_row(const ShadeJob& job, const std::vector<ShadeObject>& objects, int
         }
         s.x[static_cast<std::size_t>(n)] = x;
         s.id[static_cast<std::size_t>(n)] = id;
-        s.xb[static_cast<std::size_t>(n)] = sx[x];
         ++n;
     }
     covered += n;
     if (n == 0) return;
     if (objects.size() == 1) {
-        shade_list(job, objects[0], band, y, n, s.x.data(), s.id.data(), s.xb.data(), s, out, powf_calls);
+        shade_list(job, objects[0], band, y, n, s.x.data(), s.id.data(), s, out, powf_calls);
         return;
     }
     for (std::size_t o = 0; o < objects.size(); ++o) {
@@ -1413,11 +1534,10 @@ void shade_row(const ShadeJob& job, const std::vector<ShadeObject>& objects, int
             if (F.drawn(band, s.id[j]).object != static_cast<std::int32_t>(o)) continue;
             s.sub_x[static_cast<std::size_t>(m)] = s.x[j];
             s.sub_id[static_cast<std::size_t>(m)] = s.id[j];
-            s.sub_xb[static_cast<std::size_t>(m)] = s.xb[j];
             ++m;
         }
         if (m > 0)
-            shade_list(job, objects[o], band, y, m, s.sub_x.data(), s.sub_id.data(), s.sub_xb.data(), s, out,
+            shade_list(job, objects[o], band, y, m, s.sub_x.data(), s.sub_id.data(), s, out,
                        powf_calls);
     }
 }
@@ -1442,7 +1562,8 @@ int thread_index() {
 }
 
 bool fast_path_supports(const RenderOptions& options) {
-    return options.raster.stepping == EdgeStepping::direct && options.raster.subpixel_bits >= 0;
+    return options.raster.stepping == EdgeStepping::direct && options.raster.subpixel_bits >= 0 &&
+           options.math == MathMode::exact;
 }
 
 /// The shading contexts of a frame: material, lights in camera space, texture.
@@ -1531,9 +1652,55 @@ int choose_band_rows(const FastOptions& fast, int width, int height, int threads
     return std::min({by_cache, by_balance, 64, height});
 }
 
-/// Scan-converts the triangles binned to one band, in order, into the visibility buffer and
-/// the band's depth (which stays in cache); with `forward`, shades each fragment that passes
-/// the depth test at once. Only what spans reach is cleared, as they reach it.
+/// Spans at least this long take depth_test_span().
+constexpr int long_span = 8;
+
+/// scan_triangle()'s depth test along one span of `n` pixels, as selects so that it runs as
+/// a vector loop: the depth z0 + k·dz (float steps from the span's first centre) where it is
+/// nearer, and there the triangle `id` and its weights b0 + k·db.
+MOTOR_VECTOR_CLONES void depth_test_span(float* __restrict d, std::int32_t* __restrict v, float* __restrict bx,
+                                         float* __restrict by, float* __restrict bz, int n, float z0, float dz,
+                                         std::int32_t id, glm::vec3 b0, const float (&db)[3]) {
+    const float b0x = b0.x, b0y = b0.y, b0z = b0.z, dbx = db[0], dby = db[1], dbz = db[2];
+#pragma omp simd
+    for (int j = 0; j < n; ++j) {
+        const float k = static_cast<float>(j);
+        const float z = z0 + dz * k;
+        const bool nearer = z > d[j];
+        d[j] = nearer ? z : d[j];
+        v[j] = nearer ? id : v[j];
+        bx[j] = nearer ? b0x + dbx * k : bx[j];
+        by[j] = nearer ? b0y + dby * k : by[j];
+        bz[j] = nearer ? b0z + dbz * k : bz[j];
+    }
+}
+
+/// Clears what a span [xs, xe) of a row reaches beyond the row's cleared columns [lo, hi):
+/// its depth to "nothing drawn", its visibility to none.
+inline void clear_reached(float* d, std::int32_t* v, std::int32_t& lo, std::int32_t& hi, int xs, int xe) {
+    constexpr float nothing = -std::numeric_limits<float>::infinity();
+    if (lo >= hi) {
+        std::fill(d + xs, d + xe, nothing);
+        std::fill(v + xs, v + xe, -1);
+        lo = xs, hi = xe;
+        return;
+    }
+    if (xs < lo) {
+        std::fill(d + xs, d + lo, nothing);
+        std::fill(v + xs, v + lo, -1);
+        lo = xs;
+    }
+    if (xe > hi) {
+        std::fill(d + hi, d + xe, nothing);
+        std::fill(v + hi, v + xe, -1);
+        hi = xe;
+    }
+}
+
+/// Scan-converts the triangles binned to one band, in order, into the visibility buffer (with
+/// each winning fragment's weights) and the band's depth (which stays in cache); with
+/// `forward`, shades each fragment that passes the depth test at once. Only what spans reach
+/// is cleared, as they reach it.
 void raster_band(FastFrameData& F, int band, Framebuffer& target, bool forward, const ShadeJob* job,
                  const std::vector<ShadeObject>* objects, long long& fragments, long long& shaded,
                  long long& powf_calls) {
@@ -1542,7 +1709,9 @@ void raster_band(FastFrameData& F, int band, Framebuffer& target, bool forward, 
     RowScratch& s = F.scratch[static_cast<std::size_t>(thread_index())];
     float* depth = s.band_depth.data();
     std::int32_t* vis = F.vis.data();
-    std::uint16_t* span_x = F.span_x.data();
+    float* bxs = F.bx.data();
+    float* bys = F.by.data();
+    float* bzs = F.bz.data();
     std::int32_t* row_lo = F.row_lo.data();
     std::int32_t* row_hi = F.row_hi.data();
     for (int y = y_begin; y < y_end; ++y) row_lo[y] = width, row_hi[y] = 0;
@@ -1554,63 +1723,60 @@ void raster_band(FastFrameData& F, int band, Framebuffer& target, bool forward, 
             const DrawnTri& t = bin[index];
             const std::int32_t id = base | static_cast<std::int32_t>(index);
             const glm::dvec2 p0 = first_corner(t, chunk, F.bits);
+            // The weight planes, set up once the triangle wins a pixel of this band.
+            WeightPlanes w;
+            bool have_planes = false;
             for_each_span(t, chunk, F.bits, y_begin, y_end, [&](int y, int xs, int xe) {
                 fragments += xe - xs;
                 const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
                 float* d = depth + static_cast<std::size_t>(y - y_begin) * static_cast<std::size_t>(width);
                 std::int32_t* v = vis + row;
-                std::uint16_t* b = span_x + row;
-                // Clear what this span reaches beyond the row's cleared columns.
-                std::int32_t& lo = row_lo[y];
-                std::int32_t& hi = row_hi[y];
-                if (lo >= hi) {
-                    std::fill(d + xs, d + xe, -std::numeric_limits<float>::infinity());
-                    std::fill(v + xs, v + xe, -1);
-                    lo = xs, hi = xe;
-                } else {
-                    if (xs < lo) {
-                        std::fill(d + xs, d + lo, -std::numeric_limits<float>::infinity());
-                        std::fill(v + xs, v + lo, -1);
-                        lo = xs;
-                    }
-                    if (xe > hi) {
-                        std::fill(d + hi, d + xe, -std::numeric_limits<float>::infinity());
-                        std::fill(v + hi, v + xe, -1);
-                        hi = xe;
-                    }
-                }
+                clear_reached(d, v, row_lo[y], row_hi[y], xs, xe);
                 // scan_triangle(): the depth at the span's first centre in double, then float steps.
                 const double ry = y + 0.5 - p0.y, rx = xs + 0.5 - p0.x;
                 const float z0 = static_cast<float>(t.zb + t.zdx * rx + t.zdy * ry);
-                const auto start = static_cast<std::uint16_t>(xs);
-                if (!forward) {
-                    for (int x = xs; x < xe; ++x) {
-                        const float z = z0 + t.zdx_f * static_cast<float>(x - xs);
-                        if (z > d[x]) {
-                            d[x] = z;
-                            v[x] = id;
-                            b[x] = start;
-                        }
-                    }
+                if (!forward && xe - xs >= long_span) {
+                    // A long span: the depth test and the weights in one vector loop.
+                    if (!have_planes) w = planes_of(t, chunk, F.bits, F.perspective), have_planes = true;
+                    const glm::vec3 b0(w.wb[0] + w.wdx[0] * rx + w.wdy[0] * ry,
+                                       w.wb[1] + w.wdx[1] * rx + w.wdy[1] * ry,
+                                       w.wb[2] + w.wdx[2] * rx + w.wdy[2] * ry);
+                    const std::size_t at = row + static_cast<std::size_t>(xs);
+                    depth_test_span(d + xs, v + xs, bxs + at, bys + at, bzs + at, xe - xs, z0, t.zdx_f, id, b0, w.bdx);
                     return;
                 }
-                int n = 0;
+                int first = xe;  // the first pixel the span wins
                 for (int x = xs; x < xe; ++x) {
                     const float z = z0 + t.zdx_f * static_cast<float>(x - xs);
                     if (z > d[x]) {
                         d[x] = z;
                         v[x] = id;
-                        b[x] = start;
+                        first = std::min(first, x);
+                    }
+                }
+                if (first == xe) return;
+                if (!have_planes) w = planes_of(t, chunk, F.bits, F.perspective), have_planes = true;
+                // scan_triangle()'s weights: the planes at the span's first centre in double,
+                // then float steps; stored where the span won.
+                const glm::vec3 b0(w.wb[0] + w.wdx[0] * rx + w.wdy[0] * ry, w.wb[1] + w.wdx[1] * rx + w.wdy[1] * ry,
+                                   w.wb[2] + w.wdx[2] * rx + w.wdy[2] * ry);
+                int n = 0;
+                for (int x = first; x < xe; ++x) {
+                    if (v[x] != id) continue;
+                    const float k = static_cast<float>(x - xs);
+                    bxs[row + static_cast<std::size_t>(x)] = b0.x + w.bdx[0] * k;
+                    bys[row + static_cast<std::size_t>(x)] = b0.y + w.bdx[1] * k;
+                    bzs[row + static_cast<std::size_t>(x)] = b0.z + w.bdx[2] * k;
+                    if (forward) {
                         s.sub_x[static_cast<std::size_t>(n)] = x;
                         s.sub_id[static_cast<std::size_t>(n)] = id;
-                        s.sub_xb[static_cast<std::size_t>(n)] = start;
                         ++n;
                     }
                 }
+                if (!forward) return;
                 shaded += n;
-                if (n > 0)
-                    shade_list(*job, (*objects)[static_cast<std::size_t>(t.object)], band, y, n, s.sub_x.data(),
-                               s.sub_id.data(), s.sub_xb.data(), s, target.color.data() + row, powf_calls);
+                shade_list(*job, (*objects)[static_cast<std::size_t>(t.object)], band, y, n, s.sub_x.data(),
+                           s.sub_id.data(), s, target.color.data() + row, powf_calls);
             });
         }
     }
@@ -1698,13 +1864,14 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
     F.counts.bands = F.bands;
     const std::size_t pixels = static_cast<std::size_t>(target.width) * static_cast<std::size_t>(target.height);
     F.vis.resize(pixels);
-    F.span_x.resize(pixels);
+    F.bx.resize(pixels);
+    F.by.resize(pixels);
+    F.bz.resize(pixels);
     target.depth.resize(pixels);
     target.color.resize(pixels);
     F.scratch.resize(static_cast<std::size_t>(threads));
     for (RowScratch& s : F.scratch) {
         s.reserve(target.width, static_cast<int>(scene.lighting.lights.size()), F.band_rows);
-        s.planes_band = -1;  // a new frame: no plane is set up
     }
     F.row_lo.assign(static_cast<std::size_t>(target.height), 0);
     F.row_hi.assign(static_cast<std::size_t>(target.height), 0);
@@ -1875,7 +2042,6 @@ RenderStats reshade(const FastScene& prepared, FastFrame& frame, Framebuffer& ta
     if (static_cast<int>(F.scratch.size()) < threads) F.scratch.resize(static_cast<std::size_t>(threads));
     for (RowScratch& s : F.scratch) {
         s.reserve(F.width, static_cast<int>(scene.lighting.lights.size()), F.band_rows);
-        s.planes_band = -1;
     }
     F.counts.powf_calls = 0;
     const SceneCamera& cam = scene.cameras[static_cast<std::size_t>(F.camera)];

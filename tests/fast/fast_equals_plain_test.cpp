@@ -75,6 +75,33 @@ TEST(FastEqualsPlain, BenchSceneBitForBit) {
     }
 }
 
+TEST(FastEqualsPlain, TinyTrianglesOnSmallImages) {
+    motor::test::points(2);
+    // The bunny on a few dozen pixels: nearly every triangle's box holds at most 2 × 2
+    // centres, the case the cull pass tests in its vector loop. Back faces kept or culled (both
+    // windings), sub-pixel grids of 8, 4 and 0 bits and one of 12 (beyond the vector test's
+    // 10 bits: the scalar test takes them).
+    const motor::Scene scene = load("scenes/bench.json");
+    const motor::FastScene fast = motor::prepare_fast(scene);
+    for (const int bits : {8, 4, 0, 12})
+        for (const auto& [w, h] : {std::pair{64, 64}, std::pair{97, 53}, std::pair{31, 31}})
+            for (const bool cull_back : {true, false}) {
+                SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + ", bits " + std::to_string(bits) +
+                             (cull_back ? ", back faces culled" : ", back faces kept"));
+                motor::RenderOptions options = motor::render_options(scene);
+                options.raster.subpixel_bits = bits;
+                motor::FastOptions fast_options;
+                fast_options.cull_back_faces = cull_back;
+                motor::FastFrame frame;
+                motor::RenderStats stats;
+                const motor::Framebuffer a = fast_frame(fast, 0, options, w, h, fast_options, &frame, &stats);
+                const motor::Framebuffer b = plain_frame(scene, 0, options, w, h);
+                EXPECT_TRUE(same_bits(a, b));
+                EXPECT_GT(frame.counts().culled_small, 100);  // most triangles fall between centres
+                EXPECT_GT(stats.pixels_covered, w * h / 10);
+            }
+}
+
 TEST(FastEqualsPlain, ReportSceneEveryCameraWithItsTexturedFaces) {
     motor::test::points(3);
     const motor::Scene scene = load("scenes/report.json");

@@ -9,9 +9,9 @@
 ///     two produce no pixel in render() either (the box test is exact in the fixed-point
 ///     grid of the scan converter); back faces of a closed mesh seen from outside are never
 ///     the nearest surface (but see cull_back_faces for the one way they could be).
-///   - Shades each visible pixel once: a visibility buffer (the drawn triangle and the first
-///     pixel of its span in that row, per pixel) is filled first, then the pixels are shaded
-///     with the weights recomputed exactly as the scan converter would have made them.
+///   - Shades each visible pixel once: a visibility buffer (per pixel, the drawn triangle and
+///     its weights there, stepped exactly as the scan converter steps them) is filled first,
+///     then the pixels are shaded from it.
 ///   - Specialises the shading loop at compile time on the shading mode, the specular model,
 ///     texture or not and the light count, and vectorises it; powf(), whose vector versions
 ///     round differently, is called only where its term can change the sum (elsewhere the
