@@ -33,9 +33,11 @@ const motor::Rgb8 ink{225, 228, 236};
 // normalised mesh onto the image, `margin` pixels from its edges. Image rows count
 // downwards, so y is flipped: what is up in the mesh is up on the screen.
 glm::vec2 to_image(const glm::vec3& p) {
+    // BEGIN SOLUTION chapter-01
     const float half = image_size / 2.0f;
     const float scale = half - margin;
     return {half + scale * p.x, half - scale * p.y};
+    // END SOLUTION
 }
 // [to_image]
 
@@ -44,6 +46,7 @@ glm::vec2 to_image(const glm::vec3& p) {
 // drawn once and always in the same direction, so the picture does not depend on which
 // triangle came first: Bresenham from a to b and from b to a can choose different pixels.
 std::vector<std::pair<int, int>> unique_edges(const motor::Mesh& mesh) {
+    // BEGIN SOLUTION chapter-01
     std::vector<std::pair<int, int>> edges;
     edges.reserve(3 * mesh.triangles.size());
     for (const motor::Triangle& t : mesh.triangles)
@@ -54,6 +57,7 @@ std::vector<std::pair<int, int>> unique_edges(const motor::Mesh& mesh) {
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     return edges;
+    // END SOLUTION
 }
 // [edges]
 

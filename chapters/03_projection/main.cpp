@@ -52,6 +52,7 @@ std::string num(double v, int decimals = 1) {
 /// Every vertex inside the view volume as a small disc, brighter when nearer.
 motor::Image draw_points(const std::vector<glm::vec4>& clip, const motor::Viewport& viewport,
                          motor::ProjectionKind kind, ShotCounts& counts) {
+    // BEGIN SOLUTION chapter-03
     std::vector<motor::ScreenVertex> seen;
     for (const glm::vec4& c : clip)
         if (motor::in_view_volume(c)) seen.push_back(motor::to_screen(c, viewport, kind));
@@ -68,6 +69,7 @@ motor::Image draw_points(const std::vector<glm::vec4>& clip, const motor::Viewpo
         motor::draw_disc(image, {v.x, v.y}, 1.1f, {level(70, 255), level(50, 215), level(30, 140)});
     }
     return image;
+    // END SOLUTION
 }
 // [points]
 
@@ -77,6 +79,7 @@ motor::Image draw_points(const std::vector<glm::vec4>& clip, const motor::Viewpo
 void draw_wireframe(motor::Image& image, const motor::Mesh& mesh, const std::vector<glm::vec4>& clip,
                     const motor::Viewport& viewport, motor::ProjectionKind kind, motor::Rgb8 colour,
                     ShotCounts& counts) {
+    // BEGIN SOLUTION chapter-03
     for (const motor::Triangle& t : mesh.triangles) {
         const motor::ClippedPolygon polygon =
             motor::clip_triangle({clip[t.corners[0].position], clip[t.corners[1].position],
@@ -95,6 +98,7 @@ void draw_wireframe(motor::Image& image, const motor::Mesh& mesh, const std::vec
             motor::draw_line(image, {a.x, a.y}, {b.x, b.y}, colour);
         }
     }
+    // END SOLUTION
 }
 // [wireframe]
 

@@ -46,6 +46,7 @@ View report_view(const glm::mat4& world_to_camera) {
 /// max(n·l, 0) at the face's centroid plus a little ambient, so the facets show. Chapter 06
 /// replaces this by the full Phong model.
 Framebuffer draw_flat_lit(const Mesh& mesh, const View& view, const glm::vec3& light_position) {
+    // BEGIN SOLUTION chapter-05
     const std::vector<glm::vec3> face = face_normals(mesh);
     std::vector<glm::vec3> face_color(mesh.triangles.size());
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -61,6 +62,7 @@ Framebuffer draw_flat_lit(const Mesh& mesh, const View& view, const glm::vec3& l
                   if (fb.depth_test(f.x, f.y, f.depth)) fb.color[fb.index(f.x, f.y)] = face_color[t];
               });
     return fb;
+    // END SOLUTION
 }
 // [flat_lambert]
 

@@ -14,6 +14,7 @@ namespace motor {
 
 // [eq1]
 glm::mat4 world_to_camera(const CameraFrame& frame) {
+    // BEGIN SOLUTION chapter-02
     // glm stores columns: m[column][row]. Row i of the rotation block is the camera's
     // axis i, so M_cᵀ·p expresses p in the camera's axes.
     const glm::vec3 axes[3] = {frame.right, frame.up, frame.back};
@@ -24,6 +25,7 @@ glm::mat4 world_to_camera(const CameraFrame& frame) {
         m[3][row] = glm::dot(axes[row], o_w);
     }
     return m;
+    // END SOLUTION
 }
 // [eq1]
 
@@ -43,10 +45,12 @@ CameraFrame look_at_frame(const glm::vec3& eye, const glm::vec3& target, const g
         throw Error("", "look_at: the up vector is parallel to the view direction");
     // [look_at]
     CameraFrame frame;
+    // BEGIN SOLUTION chapter-02
     frame.back = glm::normalize(view);
     frame.right = glm::normalize(glm::cross(up, frame.back));
     frame.up = glm::cross(frame.back, frame.right);
     frame.origin = eye;
+    // END SOLUTION
     // [look_at]
     return frame;
 }
@@ -56,6 +60,7 @@ glm::mat4 look_at(const glm::vec3& eye, const glm::vec3& target, const glm::vec3
 }
 
 CameraFrame frame_of(const glm::mat4& m) {
+    // BEGIN SOLUTION chapter-02
     CameraFrame frame;
     glm::vec3* axes[3] = {&frame.right, &frame.up, &frame.back};
     glm::vec3 t(m[3][0], m[3][1], m[3][2]);
@@ -64,26 +69,33 @@ CameraFrame frame_of(const glm::mat4& m) {
     // t = M_cᵀ·(−origin), and M_c is orthonormal, so origin = −M_c·t.
     frame.origin = -(frame.right * t.x + frame.up * t.y + frame.back * t.z);
     return frame;
+    // END SOLUTION
 }
 
 // [eye_position]
 glm::vec3 eye_position(const glm::mat4& m) {
+    // BEGIN SOLUTION chapter-02
     const glm::mat3 r_inverse = glm::inverse(glm::mat3(m));
     return -(r_inverse * glm::vec3(m[3]));
+    // END SOLUTION
 }
 
 glm::vec3 view_direction(const glm::mat4& m) {
+    // BEGIN SOLUTION chapter-02
     return glm::normalize(glm::inverse(glm::mat3(m)) * glm::vec3(0, 0, -1));
+    // END SOLUTION
 }
 // [eye_position]
 
 float orthonormality_error(const CameraFrame& frame) {
+    // BEGIN SOLUTION chapter-02
     const glm::vec3 axes[3] = {frame.right, frame.up, frame.back};
     float worst = 0.0f;
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
             worst = std::max(worst, std::abs(glm::dot(axes[i], axes[j]) - (i == j ? 1.0f : 0.0f)));
     return worst;
+    // END SOLUTION
 }
 
 namespace {

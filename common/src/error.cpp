@@ -19,4 +19,24 @@ Error::Error(const std::string& file, const std::string& message)
 Error::Error(const std::string& file, int line, const std::string& message)
     : std::runtime_error(locate(file, line, message)), file_(file), line_(line) {}
 
+namespace {
+/// The path from the project's root (common/..., chapters/...), not the build machine's.
+std::string project_path(std::string file) {
+    for (const char* root : {"/common/", "/chapters/"}) {
+        const auto at = file.rfind(root);
+        if (at != std::string::npos) return file.substr(at + 1);
+    }
+    return file;
+}
+
+std::string not_implemented(const std::string& chapter, const std::source_location& where) {
+    std::string message = "chapter " + chapter + " is not implemented yet: write ";
+    message.append(where.function_name()).append(" (").append(project_path(where.file_name()));
+    return message.append(":").append(std::to_string(where.line())).append(")");
+}
+}  // namespace
+
+NotImplemented::NotImplemented(const std::string& chapter, std::source_location where)
+    : std::logic_error(not_implemented(chapter, where)), chapter_(chapter) {}
+
 }  // namespace motor

@@ -23,8 +23,10 @@ Framebuffer::Framebuffer(int width_, int height_)
 }
 
 void Framebuffer::clear(const glm::vec3& background) {
+    // BEGIN SOLUTION chapter-04
     std::fill(color.begin(), color.end(), background);
     std::fill(depth.begin(), depth.end(), -std::numeric_limits<float>::infinity());
+    // END SOLUTION
 }
 
 std::uint8_t to_8bit(float value) {

@@ -8,12 +8,14 @@
 namespace motor {
 
 Bounds bounds(const Mesh& mesh) {
+    // BEGIN SOLUTION chapter-01
     Bounds box;
     for (const glm::vec3& p : mesh.positions) {
         box.min = glm::min(box.min, p);
         box.max = glm::max(box.max, p);
     }
     return box;
+    // END SOLUTION
 }
 
 std::array<glm::vec3, 3> triangle_positions(const Mesh& mesh, const Triangle& triangle) {
@@ -27,6 +29,7 @@ float double_area(const std::array<glm::vec3, 3>& p) {
 }
 
 MeshStats mesh_stats(const Mesh& mesh) {
+    // BEGIN SOLUTION chapter-01
     MeshStats stats;
     stats.vertices = mesh.positions.size();
     stats.triangles = mesh.triangles.size();
@@ -47,6 +50,7 @@ MeshStats mesh_stats(const Mesh& mesh) {
     }
     stats.unreferenced = static_cast<std::size_t>(std::count(used.begin(), used.end(), false));
     return stats;
+    // END SOLUTION
 }
 
 void normalize_to_unit_radius(Mesh& mesh, float radius) {

@@ -29,6 +29,7 @@ bool unit(const glm::dvec3& v, glm::dvec3& out) {
 }
 
 double corner_angle_double(const std::array<glm::vec3, 3>& p, int k) {
+    // BEGIN SOLUTION chapter-05
     const glm::dvec3 o(p[k]);
     const glm::dvec3 e1 = glm::dvec3(p[(k + 1) % 3]) - o;
     const glm::dvec3 e2 = glm::dvec3(p[(k + 2) % 3]) - o;
@@ -36,6 +37,7 @@ double corner_angle_double(const std::array<glm::vec3, 3>& p, int k) {
     // atan2(0, 0) is 0, so a zero-length edge gives a zero weight.
     const double angle = std::atan2(glm::length(glm::cross(e1, e2)), glm::dot(e1, e2));
     return std::isfinite(angle) ? angle : 0.0;
+    // END SOLUTION
 }
 
 void check_positions(const Mesh& mesh) {
@@ -51,8 +53,10 @@ void check_positions(const Mesh& mesh) {
 }  // namespace
 
 glm::vec3 face_normal(const std::array<glm::vec3, 3>& p) {
+    // BEGIN SOLUTION chapter-05
     glm::dvec3 n;
     return unit(double_cross(p), n) ? glm::vec3(n) : glm::vec3(0.0f);
+    // END SOLUTION
 }
 
 std::vector<glm::vec3> face_normals(const Mesh& mesh) {
@@ -69,6 +73,7 @@ float corner_angle(const std::array<glm::vec3, 3>& p, int k) {
 
 // [vertex_normals]
 std::vector<glm::vec3> vertex_normals(const Mesh& mesh, NormalWeighting weighting) {
+    // BEGIN SOLUTION chapter-05
     check_positions(mesh);
     std::vector<glm::dvec3> sum(mesh.positions.size(), glm::dvec3(0.0));
     for (const Triangle& t : mesh.triangles) {
@@ -89,6 +94,7 @@ std::vector<glm::vec3> vertex_normals(const Mesh& mesh, NormalWeighting weightin
         normals[v] = unit(sum[v], n) ? glm::vec3(n) : glm::vec3(0.0f, 0.0f, 1.0f);
     }
     return normals;
+    // END SOLUTION
 }
 // [vertex_normals]
 

@@ -2,6 +2,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <charconv>
@@ -11,7 +12,9 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <istream>
 #include <sstream>
+#include <streambuf>
 #include <string_view>
 #include <system_error>
 #include <vector>
@@ -220,6 +223,7 @@ void Validator::element(Kind kind) {
 // must name an element defined on an earlier line (0 never does). tinyobjloader checks none
 // of this: it passes an out-of-range index on with a warning, and reads out of bounds.
 int Validator::resolve(std::string_view index, std::string_view corner, Kind kind) const {
+    // BEGIN SOLUTION chapter-01
     int value = 0;
     const char* const last = index.data() + index.size();
     const auto [stop, status] = std::from_chars(index.data(), last, value);
@@ -234,6 +238,7 @@ int Validator::resolve(std::string_view index, std::string_view corner, Kind kin
     const long long resolved = value > 0 ? value - 1LL : defined + static_cast<long long>(value);
     if (resolved < 0 || resolved >= defined) fail(range);
     return static_cast<int>(resolved);
+    // END SOLUTION
 }
 // [resolve]
 
@@ -328,11 +333,23 @@ struct TinyObj {
     std::vector<tinyobj::shape_t> shapes;
 };
 
+// An input stream's buffer over text already in memory: tinyobjloader reads the file's bytes
+// where they are, instead of from a copy (for the 1.1M-triangle bunny, 44 MB less at the peak).
+class TextBuffer : public std::streambuf {
+public:
+    explicit TextBuffer(std::string_view text) {
+        // The get area is only read, never written: the const_cast does not lead to a write.
+        char* begin = const_cast<char*>(text.data());
+        setg(begin, begin, begin + text.size());
+    }
+};
+
 TinyObj run_tinyobjloader(std::string_view text, const std::string& name) {
     TinyObj obj;
     std::vector<tinyobj::material_t> materials;
     std::string warning, error;
-    std::istringstream stream{std::string(text)};
+    TextBuffer buffer(text);
+    std::istream stream(&buffer);
     if (!tinyobj::LoadObj(&obj.attrib, &obj.shapes, &materials, &warning, &error, &stream,
                           /*readMatFn=*/nullptr, /*triangulate=*/false,
                           /*default_vcols_fallback=*/false))
@@ -380,6 +397,9 @@ void copy_arrays(const tinyobj::attrib_t& attrib, const Checked& checked, Mesh& 
         attrib.texcoords.size() != 2 * static_cast<std::size_t>(checked.counts[kind_uv]) ||
         attrib.normals.size() != 3 * static_cast<std::size_t>(checked.counts[kind_normal]))
         disagree(name, 0, "they count different numbers of v, vt or vn lines");
+    mesh.positions.reserve(attrib.vertices.size() / 3);
+    mesh.uvs.reserve(attrib.texcoords.size() / 2);
+    mesh.normals.reserve(attrib.normals.size() / 3);
     const std::vector<float>& v = attrib.vertices;
     for (std::size_t i = 0; i < v.size(); ++i) refuse_unread(v[i], kind_position, i / 3, checked, name);
     for (std::size_t i = 0; i + 2 < v.size(); i += 3) mesh.positions.emplace_back(v[i], v[i + 1], v[i + 2]);
@@ -402,6 +422,9 @@ void copy_arrays(const tinyobj::attrib_t& attrib, const Checked& checked, Mesh& 
 // Every face of every shape, in file order (tinyobjloader keeps it), cut into a fan.
 void copy_faces(const std::vector<tinyobj::shape_t>& shapes, const Checked& checked, Mesh& mesh,
                 const std::string& name) {
+    std::size_t triangles = 0;
+    for (const FaceRecord& face : checked.faces) triangles += static_cast<std::size_t>(std::max(face.corners - 2, 0));
+    mesh.triangles.reserve(triangles);  // one allocation, not a doubling vector's 2× at the peak
     std::size_t k = 0;  // the face's number in the file, for its FaceRecord
     for (const tinyobj::shape_t& shape : shapes) {
         std::size_t first = 0;  // the face's first corner in shape.mesh.indices
@@ -415,10 +438,12 @@ void copy_faces(const std::vector<tinyobj::shape_t>& shapes, const Checked& chec
                 return to_corner(shape.mesh.indices[first + i], mesh, name, face.line);
             };
             // [fan]
+            // BEGIN SOLUTION chapter-01
             // The polygon c0 c1 ... c(n-1) becomes the n-2 triangles (c0, ci, ci+1): a fan
             // around its first corner, each triangle wound like the polygon.
             for (std::size_t i = 1; i + 1 < n; ++i)
                 mesh.triangles.push_back({{corner(0), corner(i), corner(i + 1)}, face.group});
+            // END SOLUTION
             // [fan]
             first += n;
             ++k;
@@ -445,6 +470,7 @@ std::string read_text(const fs::path& path, const std::string& name) {
     const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
     if (!file) throw Error(name, std::string("cannot be opened: ") + std::strerror(errno));
     std::string text;
+    if (!ec) text.reserve(static_cast<std::size_t>(size));  // one allocation of the right size
     char buffer[1 << 16];
     std::size_t got = 0;
     while ((got = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
@@ -456,14 +482,16 @@ std::string read_text(const fs::path& path, const std::string& name) {
 }
 // [read_text]
 
-}  // namespace
-
 // [parse_obj]
-Mesh parse_obj(const std::string& text, const std::string& name) {
+// The whole reading of an OBJ text. When the caller hands over the text (`owned`), it is
+// freed as soon as tinyobjloader has read it, before the mesh is built beside
+// tinyobjloader's arrays: for the 1.1M-triangle bunny that is 44 MB less at the peak.
+Mesh parse_text(std::string_view text, const std::string& name, std::string* owned) {
     std::string_view body = text;
     if (body.substr(0, 3) == "\xEF\xBB\xBF") body.remove_prefix(3);  // a UTF-8 byte order mark
     const Checked checked = validate(body, name);
     const TinyObj obj = run_tinyobjloader(body, name);
+    if (owned) std::string().swap(*owned);  // `text` and `body` are not used after this
     Mesh mesh;
     copy_arrays(obj.attrib, checked, mesh, name);
     copy_faces(obj.shapes, checked, mesh, name);
@@ -472,9 +500,16 @@ Mesh parse_obj(const std::string& text, const std::string& name) {
 }
 // [parse_obj]
 
+}  // namespace
+
+Mesh parse_obj(const std::string& text, const std::string& name) {
+    return parse_text(text, name, nullptr);
+}
+
 Mesh load_obj(const std::filesystem::path& path) {
     const std::string name = path.string();
-    return parse_obj(read_text(path, name), name);
+    std::string text = read_text(path, name);
+    return parse_text(text, name, &text);
 }
 
 }  // namespace motor

@@ -29,7 +29,9 @@ Projection perspective_fov(float fovy_degrees, float aspect, float near, float f
     Projection p;
     p.kind = ProjectionKind::perspective;
     // [focal]
+    // BEGIN SOLUTION chapter-03
     p.focal = 1.0f / std::tan(glm::radians(fovy_degrees) * 0.5f);
+    // END SOLUTION
     // [focal]
     p.aspect = aspect;
     p.near = near;
@@ -51,6 +53,7 @@ Projection orthographic(float half_height, float aspect, float near, float far) 
 }
 
 glm::mat4 projection_matrix(const Projection& p) {
+    // BEGIN SOLUTION chapter-03
     glm::mat4 m(0.0f);  // m[column][row]
     const float depth = p.far - p.near;
     // [projection_matrix]
@@ -69,11 +72,14 @@ glm::mat4 projection_matrix(const Projection& p) {
     }
     // [projection_matrix]
     return m;
+    // END SOLUTION
 }
 
 // [project_point]
 glm::vec2 project_point(const glm::vec3& c, float focal) {
+    // BEGIN SOLUTION chapter-03
     return {c.x * focal / -c.z, c.y * focal / -c.z};
+    // END SOLUTION
 }
 // [project_point]
 
@@ -95,6 +101,7 @@ double distance(const glm::vec4& c, Plane plane) {
 /// the other way finds the same corner bit for bit.
 ClipVertex cut(const ClipVertex& inside, const ClipVertex& outside, double d_in, double d_out,
                Plane plane) {
+    // BEGIN SOLUTION chapter-03
     const double t = d_in / (d_in - d_out);  // 0 < t < 1
     ClipVertex v;
     for (int k = 0; k < 4; ++k)
@@ -104,6 +111,7 @@ ClipVertex cut(const ClipVertex& inside, const ClipVertex& outside, double d_in,
     // The corner is on the plane; rounding must not leave it a hair outside.
     v.clip.z = plane == Plane::near ? -v.clip.w : v.clip.w;
     return v;
+    // END SOLUTION
 }
 // [cut]
 
@@ -111,6 +119,7 @@ ClipVertex cut(const ClipVertex& inside, const ClipVertex& outside, double d_in,
 /// exactly on the plane is kept as it is; an edge is cut only where it truly crosses, so
 /// no corner is ever repeated.
 ClippedPolygon clip_against(const ClippedPolygon& in, Plane plane) {
+    // BEGIN SOLUTION chapter-03
     ClippedPolygon out;
     for (int i = 0; i < in.count; ++i) {
         const ClipVertex& a = in.corners[i];
@@ -121,6 +130,7 @@ ClippedPolygon clip_against(const ClippedPolygon& in, Plane plane) {
         if (da < 0.0 && db > 0.0) out.corners[out.count++] = cut(b, a, db, da, plane);
     }
     return out;
+    // END SOLUTION
 }
 
 bool finite(const glm::vec4& c) {
@@ -164,6 +174,7 @@ bool in_view_volume(const glm::vec4& c) {
 
 // [to_screen]
 ScreenVertex to_screen(const glm::vec4& clip, const Viewport& viewport, ProjectionKind kind) {
+    // BEGIN SOLUTION chapter-03
     // Divided, not multiplied by 1/w, so that x = ±w lands exactly on ±1.
     const glm::vec3 ndc = glm::vec3(clip) / clip.w;
     ScreenVertex v;
@@ -172,6 +183,7 @@ ScreenVertex to_screen(const glm::vec4& clip, const Viewport& viewport, Projecti
     v.inv_w = 1.0f / clip.w;
     v.depth = kind == ProjectionKind::perspective ? v.inv_w : -ndc.z;
     return v;
+    // END SOLUTION
 }
 // [to_screen]
 

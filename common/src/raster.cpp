@@ -7,6 +7,7 @@ namespace motor {
 
 namespace {
 
+// BEGIN SOLUTION chapter-04 helpers
 /// Twice the signed area of a polygon (shoelace about its first corner), in the device's
 /// y-down coordinates, in double: positive when it runs clockwise on the screen.
 double polygon_double_area(std::span<const glm::vec2> polygon) {
@@ -15,12 +16,14 @@ double polygon_double_area(std::span<const glm::vec2> polygon) {
         sum += signed_double_area(polygon[0], polygon[i], polygon[i + 1]);
     return sum;
 }
+// END SOLUTION
 
 /// The exact pixel bounds of one edge are found in integers: on the grid of 2^bits steps
 /// per pixel, doubled so that pixel centres are integers too. Coordinates up to 2^29 such
 /// units keep every product below 2^62; an edge reaching farther takes the float path.
 constexpr std::int64_t fixed_limit = std::int64_t(1) << 29;
 
+// BEGIN SOLUTION chapter-04 helpers
 /// ⌈n / d⌉ for d > 0, |n| < 2^62, |n / d| < 2^31: a double estimate (off by at most one,
 /// and only next to an integer), corrected in integers. Cheaper than a 64-bit division.
 std::int64_t ceil_div(std::int64_t n, std::int64_t d) {
@@ -32,6 +35,7 @@ std::int64_t ceil_div(std::int64_t n, std::int64_t d) {
 
 /// ⌊n / d⌋ for d > 0, with the same limits.
 std::int64_t floor_div(std::int64_t n, std::int64_t d) { return -ceil_div(-n, d); }
+// END SOLUTION
 
 /// Walks one edge from its top vertex down, writing where it crosses each row's centre
 /// (x) and the first pixel whose centre is at or right of that crossing (pixel).
@@ -40,6 +44,7 @@ std::int64_t floor_div(std::int64_t n, std::int64_t d) { return -ceil_div(-n, d)
 // [walk_edge]
 void walk_edge(glm::vec2 a, glm::vec2 b, int y_begin, int height, EdgeStepping stepping,
                int subpixel_bits, std::vector<float>& xs, std::vector<int>& pixels) {
+    // BEGIN SOLUTION chapter-04
     if (b.y < a.y) std::swap(a, b);  // a is the top vertex
     const int first = first_centre_at_or_after(a.y, 0, height);
     const int last = first_centre_at_or_after(b.y, 0, height);  // one past the last row
@@ -91,6 +96,7 @@ void walk_edge(glm::vec2 a, glm::vec2 b, int y_begin, int height, EdgeStepping s
         i += q_step - borrow;
         r += d & borrow;
     }
+    // END SOLUTION
 }
 // [walk_edge]
 
@@ -112,6 +118,7 @@ void build_edge_buffer(std::span<const glm::vec2> input, int height, EdgeSteppin
     const std::span<const glm::vec2> polygon(snapped.data(), input.size());
 
     // [edge_buffer]
+    // BEGIN SOLUTION chapter-04
     float y_min = polygon[0].y, y_max = polygon[0].y;
     for (const glm::vec2& p : polygon) {
         y_min = std::min(y_min, p.y);
@@ -137,6 +144,7 @@ void build_edge_buffer(std::span<const glm::vec2> input, int height, EdgeSteppin
         walk_edge(a, b, out.y_begin, height, stepping, subpixel_bits,
                   right ? out.x_right : out.x_left, right ? out.pixel_right : out.pixel_left);
     }
+    // END SOLUTION
     // [edge_buffer]
 }
 

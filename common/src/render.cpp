@@ -36,11 +36,13 @@ struct LitColor {
 };
 
 LitColor light_point(const ShadingContext& c, const glm::vec3& point, const glm::vec3& n) {
+    // BEGIN SOLUTION chapter-08
     const glm::vec3 none =
         phong_model(c.material, glm::vec3(0.0f), point, n, c.ambient_light, c.lights, c.specular, c.math);
     const glm::vec3 white =
         phong_model(c.material, glm::vec3(1.0f), point, n, c.ambient_light, c.lights, c.specular, c.math);
     return {none, white - none};
+    // END SOLUTION
 }
 
 glm::vec3 lit_with(const LitColor& lit, const glm::vec3& albedo) {
@@ -60,6 +62,7 @@ struct ObjectInCamera {
 ObjectInCamera object_in_camera(const SceneObject& object, const glm::mat4& world_to_camera,
                                 const glm::mat4& camera_to_clip, const ShadingContext& context,
                                 ShadingMode shading) {
+    // BEGIN SOLUTION chapter-08
     const glm::mat4 model_to_camera =
         world_to_camera * model_matrix(object.rotation, object.translation, object.turn_y);
     const glm::mat3 normal_to_camera = normal_matrix(model_to_camera);  // inverse transpose
@@ -82,6 +85,7 @@ ObjectInCamera object_in_camera(const SceneObject& object, const glm::mat4& worl
                                    o.normal[object.vertices[v].normal]);
     }
     return o;
+    // END SOLUTION
 }
 // [object_in_camera]
 
@@ -107,6 +111,7 @@ bool was_cut(const ClippedPolygon& polygon, const std::array<glm::vec4, 3>& clip
 void draw_object(const SceneObject& object, const ObjectInCamera& o, const ShadingContext& context,
                  const Texture* texture, ProjectionKind kind, const RenderOptions& options,
                  Framebuffer& target, RenderStats& stats) {
+    // BEGIN SOLUTION chapter-08
     const Mesh& mesh = object.mesh;
     const Viewport viewport{target.width, target.height};
     EdgeBuffer edges;
@@ -201,6 +206,7 @@ void draw_object(const SceneObject& object, const ObjectInCamera& o, const Shadi
                 {polygon.corners[0].bary, polygon.corners[k].bary, polygon.corners[k + 1].bary},
                 viewport, options.raster, edges, shade);
     }
+    // END SOLUTION
 }
 
 }  // namespace

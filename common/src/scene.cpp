@@ -496,6 +496,7 @@ void check_unique_names(const std::vector<Node>& nodes, const std::vector<T>& it
 
 void build_shading_vertices(const Mesh& mesh, std::vector<ShadingVertex>& vertices,
                             std::vector<std::array<int, 3>>& triangle_vertices) {
+    // BEGIN SOLUTION chapter-08
     vertices.clear();
     triangle_vertices.assign(mesh.triangles.size(), {0, 0, 0});
     // Usually a position has one normal; a map finds the rare other pairs (a cube's corners).
@@ -520,6 +521,7 @@ void build_shading_vertices(const Mesh& mesh, std::vector<ShadingVertex>& vertic
             }
             triangle_vertices[t][k] = id;
         }
+    // END SOLUTION
 }
 
 Scene parse_scene(const std::string& text, const std::string& name, const fs::path& folder,

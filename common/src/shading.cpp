@@ -37,6 +37,7 @@ Lighting report_lighting() {
 }
 
 std::vector<LightInCamera> lights_in_camera(const Lighting& lighting, const glm::mat4& world_to_camera) {
+    // BEGIN SOLUTION chapter-06
     std::vector<LightInCamera> lights;
     for (const Light& light : lighting.lights) {
         if (!light.on) continue;  // off costs nothing: it never reaches the pixel loop
@@ -44,6 +45,7 @@ std::vector<LightInCamera> lights_in_camera(const Lighting& lighting, const glm:
                           light.color * light.intensity});
     }
     return lights;
+    // END SOLUTION
 }
 
 namespace {
@@ -53,6 +55,7 @@ namespace {
 template <class Math>
 glm::vec3 illumination(const Material& m, const glm::vec3& albedo, const glm::vec3& point, const glm::vec3& n,
                        const glm::vec3& ambient_light, std::span<const LightInCamera> lights, SpecularModel model) {
+    // BEGIN SOLUTION chapter-06
     glm::vec3 color = m.ambient * albedo * ambient_light;            // eq. (2)
     const glm::vec3 o = Math::normalize(-point);                     // towards the eye
     const bool has_view_direction = glm::dot(o, o) > 0.0f;          // false: eye at the point
@@ -72,6 +75,7 @@ glm::vec3 illumination(const Material& m, const glm::vec3& albedo, const glm::ve
         if (cosine > 0.0f) color += m.specular * light.radiance * Math::pow(cosine, m.shininess);  // (4)–(5)
     }
     return color;
+    // END SOLUTION
 }
 // [phong_model]
 
@@ -86,21 +90,26 @@ glm::vec3 phong_model(const Material& m, const glm::vec3& albedo, const glm::vec
 }
 
 std::array<glm::vec3, 3> gouraud_corner_colors(const ShadingContext& context, const CameraTriangle& t) {
+    // BEGIN SOLUTION chapter-06
     std::array<glm::vec3, 3> colors;
     for (int k = 0; k < 3; ++k)
         colors[k] = shade_point(context, t.position[k], safe_normalize(t.normal[k]));
     return colors;
+    // END SOLUTION
 }
 
 glm::mat3 normal_matrix(const glm::mat4& m) {
+    // BEGIN SOLUTION chapter-06
     const glm::mat3 block(m);
     const float det = glm::determinant(block);
     if (!std::isfinite(det) || det == 0.0f)
         throw Error("", "the matrix is singular: normals cannot be carried through it");
     return glm::inverseTranspose(block);
+    // END SOLUTION
 }
 
 std::vector<CameraTriangle> camera_triangles(const Mesh& mesh, const glm::mat4& world_to_camera) {
+    // BEGIN SOLUTION chapter-06
     std::vector<glm::vec3> positions(mesh.positions.size()), normals(mesh.normals.size());
     for (std::size_t i = 0; i < positions.size(); ++i)
         positions[i] = glm::vec3(world_to_camera * glm::vec4(mesh.positions[i], 1.0f));
@@ -118,6 +127,7 @@ std::vector<CameraTriangle> camera_triangles(const Mesh& mesh, const glm::mat4& 
             triangles[t].normal[k] = has_normal ? normals[c.normal] : glm::vec3(0.0f);
         }
     return triangles;
+    // END SOLUTION
 }
 
 namespace {
@@ -144,6 +154,7 @@ void draw_lit_mesh(const Mesh& mesh, const Material& material, const Lighting& l
     const ShadingContext context{material, options.albedo, lighting.ambient,
                                  lights_in_camera(lighting, world_to_camera), options.specular};
 
+    // BEGIN SOLUTION chapter-06
     // Camera space once per draw; clip space from the same matrices.
     const std::vector<CameraTriangle> triangles = camera_triangles(mesh, world_to_camera);
     const std::vector<glm::vec4> clip = transform_positions(mesh, projection_matrix(projection) * world_to_camera);
@@ -173,6 +184,7 @@ void draw_lit_mesh(const Mesh& mesh, const Material& material, const Lighting& l
                   [&](int t, const Fragment& f) { return phong_fragment(context, triangles[t], f.bary); });
         break;
     }
+    // END SOLUTION
     // [shading_modes]
 }
 

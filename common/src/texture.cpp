@@ -18,15 +18,18 @@ float fraction(float x) { return x - std::floor(x); }
 
 /// A texel index in [−1, n] brought into [0, n): tiling.
 int wrap_index(int i, int n) {
+    // BEGIN SOLUTION chapter-07
     if (i < 0) return i + n;
     if (i >= n) return i - n;
     return i;
+    // END SOLUTION
 }
 
 /// A texel index brought into [0, n − 1]: the border extends outward.
 int clamp_index(int i, int n) { return std::clamp(i, 0, n - 1); }
 
 glm::vec3 sample_nearest(const Texture& t, float u, float v, Wrap wrap) {
+    // BEGIN SOLUTION chapter-07
     // Texel column i covers x = u·W ∈ [i, i+1); row j covers y = (1 − v)·H ∈ [j, j+1).
     // Under repeat, 1 − v ≡ −v (mod 1), so the row comes from the fraction of −v.
     if (wrap == Wrap::repeat) {
@@ -37,9 +40,11 @@ glm::vec3 sample_nearest(const Texture& t, float u, float v, Wrap wrap) {
     const int i = static_cast<int>(std::clamp(u, 0.0f, 1.0f) * static_cast<float>(t.width));
     const int j = static_cast<int>((1.0f - std::clamp(v, 0.0f, 1.0f)) * static_cast<float>(t.height));
     return t.at(std::min(i, t.width - 1), std::min(j, t.height - 1));
+    // END SOLUTION
 }
 
 glm::vec3 sample_bilinear(const Texture& t, float u, float v, Wrap wrap) {
+    // BEGIN SOLUTION chapter-07
     // Continuous texel coordinates in which texel centres are whole numbers; the bounded
     // range ([−½, n − ½]) makes the conversions to int safe whatever uv was.
     const bool repeat = wrap == Wrap::repeat;
@@ -61,6 +66,7 @@ glm::vec3 sample_bilinear(const Texture& t, float u, float v, Wrap wrap) {
     const glm::vec3 top = (1.0f - ax) * t.at(i0, j0) + ax * t.at(i1, j0);
     const glm::vec3 bottom = (1.0f - ax) * t.at(i0, j1) + ax * t.at(i1, j1);
     return (1.0f - ay) * top + ay * bottom;
+    // END SOLUTION
 }
 
 }  // namespace
@@ -77,6 +83,7 @@ glm::vec3 sample(const Texture& texture, glm::vec2 uv, const Sampler& sampler) {
 // [sample]
 
 Texture texture_from_image(const Image& image) {
+    // BEGIN SOLUTION chapter-07
     Texture texture;
     texture.width = image.width;
     texture.height = image.height;
@@ -84,6 +91,7 @@ Texture texture_from_image(const Image& image) {
     for (const Rgb8& p : image.pixels)
         texture.texels.emplace_back(p.r / 255.0f, p.g / 255.0f, p.b / 255.0f);
     return texture;
+    // END SOLUTION
 }
 
 Texture load_texture(const std::filesystem::path& path) {
@@ -106,6 +114,7 @@ glm::vec3 nearest_position(const Mesh& mesh, glm::vec3 point) {
 
 // [faces_nearest]
 std::vector<int> faces_nearest(const Mesh& mesh, glm::vec3 centre, int count) {
+    // BEGIN SOLUTION chapter-07
     if (!std::isfinite(centre.x) || !std::isfinite(centre.y) || !std::isfinite(centre.z))
         throw Error("", "faces_nearest: the centre is not finite");
     const int n = static_cast<int>(mesh.triangles.size());
@@ -124,6 +133,7 @@ std::vector<int> faces_nearest(const Mesh& mesh, glm::vec3 centre, int count) {
     });
     order.resize(static_cast<std::size_t>(count));
     return order;
+    // END SOLUTION
 }
 // [faces_nearest]
 
@@ -134,6 +144,7 @@ void generate_planar_uvs(Mesh& mesh, const std::vector<int>& faces) {
             throw Error("", "generate_planar_uvs: face " + std::to_string(f) + " is not in the mesh");
     if (faces.empty()) return;
 
+    // BEGIN SOLUTION chapter-07
     // The plane: the area-weighted mean normal of the faces (the sum of their edge cross
     // products), in double so that a patch of many small faces loses nothing.
     glm::dvec3 sum(0.0);
@@ -173,6 +184,7 @@ void generate_planar_uvs(Mesh& mesh, const std::vector<int>& faces) {
         mesh.uvs.push_back(side > 0.0 ? glm::vec2((q - lo + margin) / side) : glm::vec2(0.5f));
     for (int f : faces)
         for (Corner& c : mesh.triangles[f].corners) c.uv = first + uv_of_position[c.position];
+    // END SOLUTION
 }
 // [generate_planar_uvs]
 

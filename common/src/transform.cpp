@@ -49,31 +49,41 @@ glm::mat4 from_rows(const glm::vec3& r0, const glm::vec3& r1, const glm::vec3& r
 }  // namespace
 
 glm::mat4 rotation_x(float degrees) {
+    // BEGIN SOLUTION chapter-08
     const auto [c, s] = cos_sin(degrees);
     return from_rows({1, 0, 0}, {0, c, -s}, {0, s, c});
+    // END SOLUTION
 }
 
 glm::mat4 rotation_y(float degrees) {
+    // BEGIN SOLUTION chapter-08
     const auto [c, s] = cos_sin(degrees);
     return from_rows({c, 0, s}, {0, 1, 0}, {-s, 0, c});
+    // END SOLUTION
 }
 
 glm::mat4 rotation_z(float degrees) {
+    // BEGIN SOLUTION chapter-08
     const auto [c, s] = cos_sin(degrees);
     return from_rows({c, -s, 0}, {s, c, 0}, {0, 0, 1});
+    // END SOLUTION
 }
 
 glm::mat4 euler_rotation(const glm::vec3& degrees) {
+    // BEGIN SOLUTION chapter-08
     // The rightmost matrix acts first on a column vector: z, then y, then x about the world
     // axes, which is x, then y, then z about the object's own turning axes.
     return rotation_x(degrees.x) * rotation_y(degrees.y) * rotation_z(degrees.z);
+    // END SOLUTION
 }
 
 glm::mat4 model_matrix(const glm::vec3& rotation_degrees, const glm::vec3& translation,
                        float turn_y_degrees) {
+    // BEGIN SOLUTION chapter-08
     glm::mat4 m = rotation_y(turn_y_degrees) * euler_rotation(rotation_degrees);
     m[3] = glm::vec4(translation, 1.0f);  // T·X for an X with no translation sets column 3
     return m;
+    // END SOLUTION
 }
 
 }  // namespace motor

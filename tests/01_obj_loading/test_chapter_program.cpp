@@ -137,7 +137,7 @@ TEST(Chapter01Program, WritesBothImagesAndSaysSo) {
 }
 
 TEST(Chapter01Program, BunnyIsWhereTheMappingPutsItUpright) {
-    motor::test::points(3);
+    motor::test::points(4);
     const DefaultRun& d = default_run();
     ASSERT_EQ(d.run.exit_code, 0) << d.run.err;
     const PixelBox want = expected_box();
@@ -165,7 +165,7 @@ TEST(Chapter01Program, BunnyIsWhereTheMappingPutsItUpright) {
 }
 
 TEST(Chapter01Program, WireframeMatchesGolden) {
-    motor::test::points(2);
+    motor::test::points(3);
     const DefaultRun& d = default_run();
     ASSERT_EQ(d.run.exit_code, 0) << d.run.err;
     // Integer Bresenham from the same float end points: identical on any x86-64 build, so

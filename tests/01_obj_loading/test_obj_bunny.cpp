@@ -49,7 +49,7 @@ PlainMesh read_bunny_plainly() {
 }
 
 TEST(ObjBunny, CountsAndGroups) {
-    motor::test::points(2);
+    motor::test::points(3);
     const motor::Mesh mesh = motor::load_obj(motor::test::asset("meshes/bunny.obj"));
     EXPECT_EQ(mesh.positions.size(), 1839u);
     EXPECT_EQ(mesh.triangles.size(), 3674u);
@@ -62,7 +62,7 @@ TEST(ObjBunny, CountsAndGroups) {
 }
 
 TEST(ObjBunny, SameDataAsAnIndependentReader) {
-    motor::test::points(3);
+    motor::test::points(5);
     const motor::Mesh mesh = motor::load_obj(motor::test::asset("meshes/bunny.obj"));
     const PlainMesh plain = read_bunny_plainly();
     ASSERT_EQ(plain.v.size(), 1839u);  // the independent reader itself sees the whole file
@@ -82,7 +82,7 @@ TEST(ObjBunny, SameDataAsAnIndependentReader) {
 }
 
 TEST(ObjBunny, BoundingBoxAndStatistics) {
-    motor::test::points(2);
+    motor::test::points(3);
     const motor::Mesh mesh = motor::load_obj(motor::test::asset("meshes/bunny.obj"));
     const PlainMesh plain = read_bunny_plainly();
     std::array<float, 3> lo = plain.v[0], hi = plain.v[0];

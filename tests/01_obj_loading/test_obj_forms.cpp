@@ -107,7 +107,7 @@ TEST(ObjFaceForms, PositionsOnly) {
 }
 
 TEST(ObjFaceForms, PositionAndUv) {
-    motor::test::points(2);
+    motor::test::points(3);
     const Mesh mesh = load("meshes/quad_vt.obj");
     expect_unit_square(mesh);
     ASSERT_EQ(mesh.uvs.size(), 4u);
@@ -117,7 +117,7 @@ TEST(ObjFaceForms, PositionAndUv) {
 }
 
 TEST(ObjFaceForms, PositionAndNormal) {
-    motor::test::points(2);
+    motor::test::points(3);
     const Mesh mesh = load("meshes/quad_vn.obj");
     expect_unit_square(mesh);
     EXPECT_TRUE(mesh.uvs.empty());
@@ -127,7 +127,7 @@ TEST(ObjFaceForms, PositionAndNormal) {
 }
 
 TEST(ObjFaceForms, PositionUvAndNormal) {
-    motor::test::points(2);
+    motor::test::points(3);
     const Mesh mesh = load("meshes/quad_vtvn.obj");
     expect_unit_square(mesh);
     ASSERT_EQ(mesh.uvs.size(), 4u);
@@ -153,7 +153,7 @@ TEST(ObjFaceForms, NegativeIndicesCountBackFromTheFaceLine) {
 }
 
 TEST(ObjTriangulation, PentagonIsAFanOfThreeTrianglesOfArea8) {
-    motor::test::points(3);
+    motor::test::points(4);
     const Mesh mesh = load("meshes/pentagon.obj");
     ASSERT_EQ(mesh.positions.size(), 5u);
     ASSERT_EQ(mesh.triangles.size(), 3u);  // n − 2 for n = 5
@@ -205,7 +205,7 @@ TEST(ObjGroups, UsemtlSplitsAGroupAndRepeatingItDoesNot) {
 }
 
 TEST(ObjMeshes, CubeSharesEightPositionsAndFourUvs) {
-    motor::test::points(3);
+    motor::test::points(4);
     const Mesh mesh = load("meshes/cube.obj");
     EXPECT_EQ(mesh.positions.size(), 8u);
     EXPECT_EQ(mesh.triangles.size(), 12u);
@@ -234,7 +234,7 @@ TEST(ObjMeshes, CubeSharesEightPositionsAndFourUvs) {
 }
 
 TEST(ObjMeshes, TetrahedronIsClosedWithVolumeEightThirds) {
-    motor::test::points(2);
+    motor::test::points(3);
     const Mesh mesh = load("meshes/tetrahedron.obj");
     EXPECT_EQ(mesh.positions.size(), 4u);
     EXPECT_EQ(mesh.triangles.size(), 4u);

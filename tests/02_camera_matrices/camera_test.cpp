@@ -111,7 +111,7 @@ const Printed camera3_printed{{{-1, 0, 0}, {0, 1, 0}, {0, 0, -1}}, {0, 0, -2}};
 }  // namespace
 
 TEST(Equation1, IsTheBlockMatrixOfTheFrame) {
-    motor::test::points(3);
+    motor::test::points(8);
     // Eq. (1) built a second way: the 3×3 block is M_cᵀ (rows are the axes) and the last
     // column is M_cᵀ·o_w with o_w = −origin, computed here in double.
     RandomViews views;
@@ -139,7 +139,7 @@ TEST(Equation1, IsTheBlockMatrixOfTheFrame) {
 }
 
 TEST(Equation1, EqualsGlmLookAtForRandomFrames) {
-    motor::test::points(4);
+    motor::test::points(10);
     RandomViews views;
     for (int n = 0; n < 2000; ++n) {
         glm::vec3 eye, target, up;
@@ -154,7 +154,7 @@ TEST(Equation1, EqualsGlmLookAtForRandomFrames) {
 }
 
 TEST(Frames, LookAtFramesAreOrthonormalAndRightHanded) {
-    motor::test::points(2);
+    motor::test::points(5);
     RandomViews views;
     for (int n = 0; n < 1000; ++n) {
         glm::vec3 eye, target, up;
@@ -170,7 +170,7 @@ TEST(Frames, LookAtFramesAreOrthonormalAndRightHanded) {
 }
 
 TEST(Frames, OrthonormalityErrorMeasuresTheDeviation) {
-    motor::test::points(2);
+    motor::test::points(3);
     EXPECT_EQ(motor::orthonormality_error(CameraFrame{}), 0.0f);
     // The printed camera 2: rows (0.86, 0, 0.5) and (−0.5, 0, 0.86) have squared length
     // 0.86² + 0.5² = 0.9896, so the frame is off by 1 − 0.9896 = 0.0104.
@@ -182,7 +182,7 @@ TEST(Frames, OrthonormalityErrorMeasuresTheDeviation) {
 }
 
 TEST(Frames, FrameOfInvertsWorldToCamera) {
-    motor::test::points(3);
+    motor::test::points(6);
     RandomViews views;
     for (int n = 0; n < 1000; ++n) {
         glm::vec3 eye, target, up;
@@ -202,7 +202,7 @@ TEST(Frames, FrameOfInvertsWorldToCamera) {
 }
 
 TEST(ReportCameras, CamerasOneAndThreeAreExactlyAsPrinted) {
-    motor::test::points(2);
+    motor::test::points(4);
     expect_exactly(motor::report_camera(1), camera1_printed);
     expect_exactly(motor::report_camera(3), camera3_printed);
     // The reading of camera 2 changes nothing for the other two.
@@ -211,12 +211,12 @@ TEST(ReportCameras, CamerasOneAndThreeAreExactlyAsPrinted) {
 }
 
 TEST(ReportCameras, CameraTwoAsPrintedIsDigitForDigit) {
-    motor::test::points(1);
+    motor::test::points(2);
     expect_exactly(motor::report_camera(2, Camera2Reading::as_printed), camera2_printed);
 }
 
 TEST(ReportCameras, CameraTwoIntendedIsThirtyDegreesAboutYWithHalfAUnit) {
-    motor::test::points(3);
+    motor::test::points(5);
     const glm::mat4 m = motor::report_camera(2);
     // The rotation is R_y(30°) (glm's right-handed rotation), to float precision ...
     const glm::mat4 r = glm::rotate(glm::mat4(1.0f), glm::radians(30.0f), glm::vec3(0, 1, 0));
@@ -239,7 +239,7 @@ TEST(ReportCameras, CameraTwoIntendedIsThirtyDegreesAboutYWithHalfAUnit) {
 }
 
 TEST(ReportCameras, EyesAndViewDirectionsMatchAnIndependentSolve) {
-    motor::test::points(4);
+    motor::test::points(7);
     // Each eye solves R·e + t = 0 and each view direction R·d = (0, 0, −1), in double, from
     // the printed digits; then the analytic values where the reading is exact.
     const double root3 = std::sqrt(3.0);
@@ -278,7 +278,7 @@ TEST(ReportCameras, EyesAndViewDirectionsMatchAnIndependentSolve) {
 }
 
 TEST(ReportCameras, LookAtRebuildsTheThreeCameras) {
-    motor::test::points(3);
+    motor::test::points(6);
     const glm::vec3 y(0, 1, 0);
     EXPECT_LE(max_abs_difference(motor::look_at({0, 0, 2}, {0, 0, 0}, y), motor::report_camera(1)), 1e-6f);
     EXPECT_LE(max_abs_difference(motor::look_at({0, 0, -2}, {0, 0, 0}, y), motor::report_camera(3)), 1e-6f);
@@ -292,7 +292,7 @@ TEST(ReportCameras, LookAtRebuildsTheThreeCameras) {
 }
 
 TEST(ClassicMistakes, EachMovesTheBunnyOutOfView) {
-    motor::test::points(2);
+    motor::test::points(3);
     const CameraFrame f = motor::frame_of(motor::report_camera(3));
     const glm::vec4 origin(0, 0, 0, 1);
     // Right: the world origin is 2 units in front of camera 3 (camera z = −2).
@@ -337,7 +337,7 @@ int vertices_in_view(const glm::mat4& camera) {
 }  // namespace
 
 TEST(ReportCameras, OnlyTheIntendedCameraTwoSeesTheBunny) {
-    motor::test::points(3);
+    motor::test::points(4);
     // The reading decides the picture: with translation (0, 0.5, −2) camera 2 sees more
     // than nine vertices in ten (the bunny sits 14° above its view axis, so the top of the
     // ears leaves the frame); with (0, 5, −2) as printed, it sees none.
@@ -350,7 +350,7 @@ TEST(ReportCameras, OnlyTheIntendedCameraTwoSeesTheBunny) {
 }
 
 TEST(BadInput, UnknownCameraAndDegenerateLookAtThrow) {
-    motor::test::points(2);
+    motor::test::points(3);
     EXPECT_THROW(motor::report_camera(0), motor::Error);
     EXPECT_THROW(motor::report_camera(4), motor::Error);
     const glm::vec3 y(0, 1, 0);
@@ -362,7 +362,7 @@ TEST(BadInput, UnknownCameraAndDegenerateLookAtThrow) {
 }
 
 TEST(ReportScene, HoldsTheReportsNumbers) {
-    motor::test::points(1);
+    motor::test::points(2);
     const motor::ReportScene s = motor::report_scene();
     EXPECT_EQ(s.width, 400);
     EXPECT_EQ(s.height, 400);
@@ -389,7 +389,7 @@ std::string slurp(const std::filesystem::path& p) {
 }  // namespace
 
 TEST(Program, PrintsTheMatricesAndWritesFigureThree) {
-    motor::test::points(3);
+    motor::test::points(4);
     const std::filesystem::path dir = motor::test::output_dir();
     const motor::test::ProgramRun run = motor::test::run_chapter("--out '" + dir.string() + "'");
     ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -413,7 +413,7 @@ TEST(Program, PrintsTheMatricesAndWritesFigureThree) {
 }
 
 TEST(Program, RefusesBadOptions) {
-    motor::test::points(1);
+    motor::test::points(2);
     const motor::test::ProgramRun unknown = motor::test::run_chapter("--no-such-option 1");
     EXPECT_EQ(unknown.exit_code, 1);
     EXPECT_EQ(unknown.err.rfind("chapter-02: error: ", 0), 0u) << unknown.err;

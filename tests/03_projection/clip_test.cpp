@@ -10,9 +10,7 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "motor/framebuffer.hpp"
 #include "motor/projection.hpp"
-#include "motor/raster.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -89,7 +87,7 @@ TEST(Clip, TriangleInsideIsUnchanged) {
 }
 
 TEST(Clip, OneVertexBehindTheEyeGivesAQuadrilateral) {
-    motor::test::points(3);
+    motor::test::points(4);
     const Tri t{{{-1, -1, -2}, {1, -1, -2}, {0, 1, 1}}};  // the third is behind the eye
     const auto clip = to_clip(t);
     const motor::ClippedPolygon p = motor::clip_triangle(clip);
@@ -107,7 +105,7 @@ TEST(Clip, OneVertexBehindTheEyeGivesAQuadrilateral) {
 }
 
 TEST(Clip, TwoVerticesBehindTheEyeGiveATriangle) {
-    motor::test::points(2);
+    motor::test::points(3);
     const Tri t{{{-1, -1, 0.5f}, {1, -1, 3}, {0, 1, -4}}};
     const auto clip = to_clip(t);
     const motor::ClippedPolygon p = motor::clip_triangle(clip);
@@ -281,7 +279,7 @@ double area_of(const motor::ClippedPolygon& p, const Tri& t) {
 }  // namespace
 
 TEST(Clip, RandomTrianglesKeepTheInvariantsAndTheArea) {
-    motor::test::points(4);
+    motor::test::points(5);
     std::mt19937 rng(1234);
     std::uniform_real_distribution<float> coord(-4.0f, 4.0f), depth(-150.0f, 6.0f);
     int cut = 0, empty = 0;
@@ -351,29 +349,44 @@ struct Coverage {
     int ambiguous = 0;
 };
 
-/// Renders a camera-space triangle with draw_triangle, checks that every fragment is in
-/// front of the near plane, and ray-casts every pixel centre in double for the coverage
-/// the triangle should have. Pixels within a hair of an edge are left out of the
-/// comparison (either answer is right there) and counted.
+/// True when (x, y) is inside the convex polygon `p` (either winding), in double.
+bool inside_convex(const std::vector<glm::dvec2>& p, double x, double y) {
+    bool positive = false, negative = false;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const glm::dvec2 a = p[i], b = p[(i + 1) % p.size()];
+        const double e = (b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x);
+        positive |= e > 0;
+        negative |= e < 0;
+    }
+    return !(positive && negative);
+}
+
+/// Clips a camera-space triangle with clip_triangle, checks that every corner left is in
+/// front of the near plane, and takes as drawn the pixel centres inside what is left,
+/// projected by to_screen (a point-in-polygon test in double: chapter 03's code only, no
+/// scan conversion). It then ray-casts every pixel centre in double for the coverage the
+/// triangle should have. Pixels within a hair of an edge are left out of the comparison
+/// (either answer is right there) and counted.
 Coverage render_and_cast(const Tri& t) {
     const motor::Viewport viewport{400, 400};
     const motor::Projection proj = projection();
-    motor::RasterOptions options;
-    options.subpixel_bits = -1;  // no snapping: the reference samples exact centres
-    motor::EdgeBuffer edges;
-    motor::Framebuffer fb(viewport.width, viewport.height);
     Coverage c;
-    motor::draw_triangle(to_clip(t), motor::ProjectionKind::perspective, viewport, options, edges,
-                         [&](const motor::Fragment& f) {
-                             EXPECT_TRUE(std::isfinite(f.depth));
-                             const glm::dvec3 at = double(f.bary.x) * glm::dvec3(t[0]) +
-                                                   double(f.bary.y) * glm::dvec3(t[1]) +
-                                                   double(f.bary.z) * glm::dvec3(t[2]);
-                             EXPECT_LE(at.z, -kNear * (1 - 1e-4)) << "fragment from behind the near plane";
-                             EXPECT_LE(f.depth, 1.0f / kNear * (1 + 1e-5f));
-                             EXPECT_TRUE(c.drawn.insert({f.x, f.y}).second) << "pixel drawn twice";
-                             fb.depth_test(f.x, f.y, f.depth);
-                         });
+    const motor::ClippedPolygon polygon = motor::clip_triangle(to_clip(t));
+    std::vector<glm::dvec2> screen;
+    for (int k = 0; k < polygon.count; ++k) {
+        const motor::ClipVertex& v = polygon.corners[k];
+        const glm::dvec3 at = double(v.bary.x) * glm::dvec3(t[0]) + double(v.bary.y) * glm::dvec3(t[1]) +
+                              double(v.bary.z) * glm::dvec3(t[2]);
+        EXPECT_LE(at.z, -kNear * (1 - 1e-4)) << "corner " << k << " of the clipped polygon is behind the near plane";
+        const motor::ScreenVertex s = motor::to_screen(v.clip, viewport, motor::ProjectionKind::perspective);
+        EXPECT_TRUE(std::isfinite(s.depth));
+        EXPECT_LE(s.depth, 1.0f / kNear * (1 + 1e-5f));
+        screen.emplace_back(s.x, s.y);
+    }
+    if (screen.size() >= 3)
+        for (int y = 0; y < viewport.height; ++y)
+            for (int x = 0; x < viewport.width; ++x)
+                if (inside_convex(screen, x + 0.5, y + 0.5)) c.drawn.insert({x, y});
     for (int y = 0; y < viewport.height; ++y)
         for (int x = 0; x < viewport.width; ++x) {
             const double nx = 2.0 * (x + 0.5) / viewport.width - 1.0, ny = 1.0 - 2.0 * (y + 0.5) / viewport.height;
@@ -395,7 +408,7 @@ Coverage render_and_cast(const Tri& t) {
 }  // namespace
 
 TEST(Clip, NothingIsDrawnFromBehindTheEye) {
-    motor::test::points(4);
+    motor::test::points(5);
     const Tri cases[] = {
         {{{-1, -1, -2}, {1, -1, -2}, {0, 1, 1}}},          // one corner behind
         {{{-3, -0.5f, 2}, {3, -0.5f, 2}, {0, -0.5f, -6}}},  // a floor running behind the eye
@@ -411,7 +424,7 @@ TEST(Clip, NothingIsDrawnFromBehindTheEye) {
 }
 
 TEST(Clip, DividingBeforeClippingDrawsWhatIsBehindTheEye) {
-    motor::test::points(2);
+    motor::test::points(3);
     // The classic mistake: a triangle wholly behind the eye, divided by its negative w,
     // lands on the device mirrored through the centre, and a naive renderer draws it.
     const Tri behind{{{-1, -1, 2}, {1, -1, 2}, {0, 1, 2}}};
@@ -425,13 +438,9 @@ TEST(Clip, DividingBeforeClippingDrawsWhatIsBehindTheEye) {
     }
     // Mirrored: camera y = −1 (below the eye) lands above the centre.
     EXPECT_LT(motor::to_screen(clip[0], {400, 400}, motor::ProjectionKind::perspective).y, 200.0f);
-    // Clipped first, nothing is left, and nothing is drawn.
+    // Clipped first, nothing is left to draw (chapter 04's draw_triangle draws nothing of
+    // an empty polygon; its suite tests that).
     EXPECT_EQ(motor::clip_triangle(clip).count, 0);
-    motor::EdgeBuffer edges;
-    int fragments = 0;
-    motor::draw_triangle(clip, motor::ProjectionKind::perspective, {400, 400}, motor::RasterOptions{}, edges,
-                         [&](const motor::Fragment&) { ++fragments; });
-    EXPECT_EQ(fragments, 0);
 }
 
 TEST(InViewVolume, IsTheClipCube) {

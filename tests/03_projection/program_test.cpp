@@ -84,7 +84,7 @@ TEST_F(Chapter03, WritesEveryFigure) {
 }
 
 TEST_F(Chapter03, ImagesMatchTheirGoldens) {
-    motor::test::points(3);
+    motor::test::points(4);
     ASSERT_EQ(run_.exit_code, 0) << run_.err;
     for (const char* name : kImages) {
         SCOPED_TRACE(name);
@@ -93,7 +93,7 @@ TEST_F(Chapter03, ImagesMatchTheirGoldens) {
 }
 
 TEST_F(Chapter03, PointsLandWhereAnIndependentProjectionPutsThem) {
-    motor::test::points(3);
+    motor::test::points(5);
     ASSERT_EQ(run_.exit_code, 0) << run_.err;
     const motor::Image im = image("bunny_camera1_points");
     const std::vector<glm::dvec2> vertices = camera1_vertices_on_device();

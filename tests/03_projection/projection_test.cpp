@@ -35,7 +35,7 @@ glm::vec3 ndc(const glm::vec4& clip) { return glm::vec3(clip) / clip.w; }
 }  // namespace
 
 TEST(Perspective, MatrixEqualsGlmPerspective) {
-    motor::test::points(3);
+    motor::test::points(5);
     for (const Frustum& f : frustums) {
         SCOPED_TRACE(f.fovy);
         const glm::mat4 ours = motor::projection_matrix(motor::perspective_fov(f.fovy, f.aspect, f.near, f.far));
@@ -44,7 +44,7 @@ TEST(Perspective, MatrixEqualsGlmPerspective) {
 }
 
 TEST(Perspective, FocalLengthIsTheCotangentOfHalfTheFieldOfView) {
-    motor::test::points(2);
+    motor::test::points(3);
     EXPECT_NEAR(motor::perspective_fov(60, 1, 0.1f, 100).focal, std::sqrt(3.0), 1e-6);
     EXPECT_NEAR(motor::perspective_fov(90, 1, 0.1f, 100).focal, 1.0, 1e-6);
     // A point on the edge of the field of view lands on the edge of NDC, at any depth.
@@ -65,7 +65,7 @@ TEST(Perspective, FocalLengthIsTheCotangentOfHalfTheFieldOfView) {
 }
 
 TEST(Perspective, ProjectPointIsTheReportFormulaAndTheMatrixPath) {
-    motor::test::points(3);
+    motor::test::points(5);
     const motor::Projection p = motor::perspective_fov(60, 1, 0.1f, 100);
     const glm::mat4 m = motor::projection_matrix(p);
     std::mt19937 rng(3);
@@ -85,7 +85,7 @@ TEST(Perspective, ProjectPointIsTheReportFormulaAndTheMatrixPath) {
 }
 
 TEST(Orthographic, MatrixEqualsGlmOrtho) {
-    motor::test::points(2);
+    motor::test::points(3);
     for (const Frustum& f : frustums) {
         const float half = 0.01f * f.fovy + 0.2f;
         const glm::mat4 ours = motor::projection_matrix(motor::orthographic(half, f.aspect, f.near, f.far));
@@ -121,7 +121,7 @@ TEST(Projection, BadParametersThrow) {
 }
 
 TEST(Viewport, NdcCornersLandExactlyOnTheDeviceCorners) {
-    motor::test::points(3);
+    motor::test::points(4);
     const motor::Viewport v{400, 400}, wide{640, 480};
     const auto kind = motor::ProjectionKind::perspective;
     for (float w : {1.0f, 0.1f, 3.0f, 7.0f, 1e-3f, 123.456f, 1e6f}) {
@@ -161,7 +161,7 @@ TEST(Viewport, UpInTheCameraIsUpOnTheDevice) {
 }
 
 TEST(Viewport, AgreesWithGlmProject) {
-    motor::test::points(3);
+    motor::test::points(4);
     // glm::project is OpenGL's gluProject: window y grows upward and depth is 0…1. The
     // device is the same with y flipped: y_device = height − y_window.
     const motor::Viewport v{400, 300};
@@ -209,7 +209,7 @@ TEST(Depth, PerspectiveKeyIsOneOverTheDistance) {
 }
 
 TEST(Depth, OneOverZIsAffineOnTheScreenAndZIsNot) {
-    motor::test::points(3);
+    motor::test::points(4);
     // Points evenly spaced along a 3-D segment going away from the eye. Along the screen,
     // the depth key 1/z changes by the same amount per pixel; z itself does not.
     const glm::mat4 m = motor::projection_matrix(motor::perspective_fov(60, 1, 0.1f, 100));

@@ -20,11 +20,13 @@ using namespace ch04;
 
 namespace {
 
-const glm::mat4 projection = projection_matrix(perspective_fov(60.0f, 1.0f, 0.1f, 100.0f));
+/// The report's projection; a function, not a global, so that nothing runs before main()
+/// (in a starter copy projection_matrix() throws, and a throw there would end the program).
+glm::mat4 projection() { return projection_matrix(perspective_fov(60.0f, 1.0f, 0.1f, 100.0f)); }
 
 std::array<glm::vec4, 3> to_clip(const std::array<glm::vec3, 3>& camera_space) {
     std::array<glm::vec4, 3> c;
-    for (int k = 0; k < 3; ++k) c[k] = projection * glm::vec4(camera_space[k], 1.0f);
+    for (int k = 0; k < 3; ++k) c[k] = projection() * glm::vec4(camera_space[k], 1.0f);
     return c;
 }
 
@@ -59,7 +61,7 @@ Framebuffer draw_in_order(const std::vector<std::array<glm::vec3, 3>>& tris, con
 // in every pixel, and where both cover a pixel the one kept is the one whose analytic 1/z
 // (double, the eye ray against each plane) is larger.
 TEST(Depth, OverlapDoesNotDependOnDrawOrder) {
-    test::points(3);
+    test::points(4);
     const int w = 96, h = 96;
     const std::vector<std::vector<std::array<glm::vec3, 3>>> pairs{
         {{glm::vec3(-1.0f, -1.0f, -3.0f), glm::vec3(1.2f, -0.8f, -2.0f), glm::vec3(0.0f, 1.1f, -4.0f)},
@@ -90,7 +92,7 @@ TEST(Depth, OverlapDoesNotDependOnDrawOrder) {
 // The depth key interpolated at each pixel centre equals the plane through the three
 // (snapped) corners and their keys, evaluated in double there, to 1e-6 relative.
 TEST(Depth, InterpolatedKeyIsThePlaneAtPixelCentres) {
-    test::points(3);
+    test::points(5);
     const int w = 200, h = 200;
     std::mt19937 rng(64);
     double worst = 0;
@@ -152,7 +154,7 @@ std::pair<double, double> screen_conditioning(const std::array<glm::vec4, 3>& cl
 // checked instead against the same formula in double on the float corners the scan
 // converter was given (affine weights for all uncut triangles, the interpolation alone).
 TEST(Depth, PerspectiveCorrectWeightsMatchDoublePrecision) {
-    test::points(3);
+    test::points(5);
     const int w = 160, h = 160;
     const Viewport viewport{w, h};
     std::mt19937 rng(77);
@@ -231,7 +233,7 @@ TEST(Depth, PerspectiveCorrectWeightsMatchDoublePrecision) {
 // Culling on the screen: of 400 random triangles, with CullMode::back exactly those that
 // run clockwise on the (y-down) screen are dropped, the others keep all their pixels.
 TEST(Culling, DropsExactlyTheClockwiseTriangles) {
-    test::points(2);
+    test::points(3);
     std::mt19937 rng(5);
     RasterOptions cull;
     cull.cull = CullMode::back;
@@ -263,7 +265,7 @@ TEST(Culling, DropsExactlyTheClockwiseTriangles) {
 // normal faces the eye, (p1 − p0) × (p2 − p0) · (eye − p0) > 0 in double; without culling
 // every triangle draws.
 TEST(Culling, KeepsExactlyTheFacesTurnedTowardsTheEye) {
-    test::points(2);
+    test::points(3);
     Mesh cube;
     for (int i = 0; i < 8; ++i) cube.positions.push_back(glm::vec3(i & 1 ? 0.5f : -0.5f, i & 2 ? 0.5f : -0.5f, i & 4 ? 0.5f : -0.5f));
     for (int axis = 0; axis < 3; ++axis)
@@ -283,7 +285,7 @@ TEST(Culling, KeepsExactlyTheFacesTurnedTowardsTheEye) {
         }
     ASSERT_EQ(cube.triangles.size(), 12u);
     const glm::dvec3 eye(1.9, 1.3, 2.6);
-    const glm::mat4 world_to_clip = projection * world_to_camera(look_at_frame(glm::vec3(eye), {0, 0, 0}, {0, 1, 0}));
+    const glm::mat4 world_to_clip = projection() * world_to_camera(look_at_frame(glm::vec3(eye), {0, 0, 0}, {0, 1, 0}));
     const std::vector<glm::vec4> clip = transform_positions(cube, world_to_clip);
     for (CullMode mode : {CullMode::back, CullMode::none}) {
         RasterOptions options;

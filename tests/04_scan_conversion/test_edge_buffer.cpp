@@ -30,7 +30,7 @@ EdgeBuffer buffer_of(const std::vector<glm::vec2>& polygon, int height, EdgeStep
 //   right L→R, slope −8/4:  x = 10.25 − 2·(y + ½ − 5.5), rows 5..8 → 10.25 8.25 6.25 4.25
 // and the pixels ceil(x − ½) of each.
 TEST(EdgeBuffer, KnownTriangleMatchesHandComputedRows) {
-    test::points(3);
+    test::points(6);
     const std::vector<glm::vec2> ccw{{6.25f, 1.5f}, {2.25f, 9.5f}, {10.25f, 5.5f}};
     const std::vector<float> left{6.25f, 5.75f, 5.25f, 4.75f, 4.25f, 3.75f, 3.25f, 2.75f};
     const std::vector<float> right{6.25f, 7.25f, 8.25f, 9.25f, 10.25f, 8.25f, 6.25f, 4.25f};
@@ -66,7 +66,7 @@ TEST(EdgeBuffer, KnownTriangleMatchesHandComputedRows) {
 // (x = 3.5 ends the row before pixel 3), the top corner on a centre covers nothing and the
 // horizontal bottom edge at 6.5 ends the rows at 5.
 TEST(EdgeBuffer, CentresOnEdgesFollowTheTopLeftRule) {
-    test::points(2);
+    test::points(4);
     const EdgeBuffer b = buffer_of({{3.5f, 0.5f}, {0.5f, 6.5f}, {9.5f, 6.5f}}, 20);
     EXPECT_EQ(b.y_begin, 0);
     EXPECT_EQ(b.y_end, 6);
@@ -85,7 +85,7 @@ TEST(EdgeBuffer, CentresOnEdgesFollowTheTopLeftRule) {
 // (598.5 + 1/256, 300.5): x = 299.5 + 1.3e-5 again, so pixel 299 is inside and the row
 // ends after it (pixel_right = 300), where the float would end it before (299).
 TEST(EdgeBuffer, CrossingsWithinFloatRoundingOfACentreAreExact) {
-    test::points(2);
+    test::points(3);
     const float tiny = 1.0f / 256.0f;
     const EdgeBuffer left = buffer_of({{300.5f, 0.5f}, {0.5f + tiny, 300.5f}, {399.5f, 300.5f}}, 400);
     ASSERT_EQ(left.y_begin, 0);
@@ -106,7 +106,7 @@ TEST(EdgeBuffer, CrossingsWithinFloatRoundingOfACentreAreExact) {
 // is one rounding of the exact value. With u = 2⁻²⁴: |x_inc − x_dir| ≤ (n + 1)·u·X + n·u·|m|.
 // Where the two give different pixels, the crossing must be within that bound of a centre.
 TEST(EdgeBuffer, DirectAndIncrementalSteppingAgreeWithinBound) {
-    test::points(2);
+    test::points(3);
     std::mt19937 rng(4);
     const double u = std::ldexp(1.0, -24);
     double worst = 0;
@@ -149,7 +149,7 @@ TEST(EdgeBuffer, DirectAndIncrementalSteppingAgreeWithinBound) {
 // Zero area (collinear corners, a repeated corner, a triangle that becomes collinear when
 // snapped) and non-finite corners (NaN or ∞ in x, y, depth or 1/w) produce no fragment.
 TEST(EdgeBuffer, DegenerateAndNonFiniteTrianglesProduceNothing) {
-    test::points(3);
+    test::points(4);
     const auto fragments = [](std::array<ScreenVertex, 3> v, RasterOptions options = {}) {
         EdgeBuffer edges;
         int n = 0;
@@ -190,7 +190,7 @@ TEST(EdgeBuffer, DegenerateAndNonFiniteTrianglesProduceNothing) {
 // the device covers all of it; the one at ±1e30 is far past any fixed-point range and goes
 // through float arithmetic.
 TEST(EdgeBuffer, HugeCoordinatesStayOnTheDevice) {
-    test::points(2);
+    test::points(3);
     const int w = 48, h = 40;
     const auto run = [&](const Tri& t) {
         std::vector<int> hits(w * h, 0);

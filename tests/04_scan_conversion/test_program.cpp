@@ -25,7 +25,7 @@ long long covered_pixels(const motor::Image& image) {
 // about 160 such pixels and nothing systematic). The depth image covers exactly the same
 // pixels as the colour image.
 TEST(Program, WritesItsFilesAndMatchesGolden) {
-    motor::test::points(3);
+    motor::test::points(4);
     const fs::path out = motor::test::output_dir() / "out";
     const motor::test::ProgramRun run = motor::test::run_chapter("--out '" + out.string() + "' --frames 3");
     ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -55,7 +55,7 @@ TEST(Program, WritesItsFilesAndMatchesGolden) {
 // The bunny is closed: every eye ray that meets it enters through a face turned towards
 // the eye, so dropping the back faces cannot change which pixels are covered.
 TEST(Program, CullingDoesNotChangeTheClosedBunnysCoverage) {
-    motor::test::points(2);
+    motor::test::points(3);
     const fs::path dir = motor::test::output_dir();
     const auto on = motor::test::run_chapter("--out '" + (dir / "on").string() + "' --frames 1 --cull on");
     const auto off = motor::test::run_chapter("--out '" + (dir / "off").string() + "' --frames 1 --cull off");

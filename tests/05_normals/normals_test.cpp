@@ -114,7 +114,7 @@ Mesh reversed(Mesh m) {
 // Face normals
 
 TEST(FaceNormal, RightHandedUnitAndExact) {
-    test::points(1);
+    test::points(4);
     // Counter-clockwise seen from +z: the normal is +z, whatever the triangle's size.
     EXPECT_EQ(face_normal({glm::vec3(0, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)}), glm::vec3(0, 0, 1));
     EXPECT_EQ(face_normal({glm::vec3(0, 0, 0), glm::vec3(0, 1, 0), glm::vec3(1, 0, 0)}), glm::vec3(0, 0, -1));
@@ -131,7 +131,7 @@ TEST(FaceNormal, RightHandedUnitAndExact) {
 }
 
 TEST(FaceNormal, CubeFacesAreAxisAlignedAndOutward) {
-    test::points(2);
+    test::points(5);
     const Mesh cube = fan_cube();
     const std::vector<glm::vec3> n = face_normals(cube);
     ASSERT_EQ(n.size(), 12u);
@@ -149,7 +149,7 @@ TEST(FaceNormal, CubeFacesAreAxisAlignedAndOutward) {
 // Vertex normals on the cube: where the two weightings differ
 
 TEST(VertexNormals, CubeCornersAngleWeightedAreTheDiagonals) {
-    test::points(2);
+    test::points(6);
     // At a cube corner three squares meet, each with a right angle there however it is cut
     // into triangles: angle weighting gives each face π/2, so the normal is (±1,±1,±1)/√3.
     for (const Mesh& cube : {fan_cube(), star_cube()}) {
@@ -164,7 +164,7 @@ TEST(VertexNormals, CubeCornersAngleWeightedAreTheDiagonals) {
 }
 
 TEST(VertexNormals, CubeCornersAreaWeightedDependOnTheTriangulation) {
-    test::points(3);
+    test::points(7);
     // Cut around a centre, each square gives each of its corners one triangle of area ¼:
     // equal weights, so the diagonal again.
     {
@@ -194,7 +194,7 @@ TEST(VertexNormals, CubeCornersAreaWeightedDependOnTheTriangulation) {
 }
 
 TEST(VertexNormals, FanOfUnequalTrianglesWeighsAsTheMathSays) {
-    test::points(2);
+    test::points(8);
     // Apex at the origin, two triangles meeting along +x at a fold: A in the plane z = 0
     // (normal +z, angle 90° at the apex, area 8: legs 4 and 4) and B in the plane y = 0
     // (normal −y, angle 45° at the apex, area 2). Hand-computed weighted sums at the apex:
@@ -229,7 +229,7 @@ TEST(VertexNormals, FanOfUnequalTrianglesWeighsAsTheMathSays) {
 // for either weighting. Refining the sphere shrinks every R_f, hence the bound.
 
 TEST(VertexNormals, SphereNormalsConvergeWithinTheDerivedBound) {
-    test::points(3);
+    test::points(9);
     for (NormalWeighting w : {NormalWeighting::area, NormalWeighting::angle}) {
         double previous_error = 1e9, previous_bound = 1e9;
         for (int level = 0; level < 5; ++level) {
@@ -264,7 +264,7 @@ TEST(VertexNormals, SphereNormalsConvergeWithinTheDerivedBound) {
 // Degenerate input
 
 TEST(VertexNormals, DegenerateFacesChangeNothingAndGiveNoNaN) {
-    test::points(2);
+    test::points(5);
     const Mesh clean = uv_sphere(6, 12);
     Mesh dirty = clean;
     const int a = 3, b = 10, c = 17;
@@ -291,7 +291,7 @@ TEST(VertexNormals, DegenerateFacesChangeNothingAndGiveNoNaN) {
 }
 
 TEST(VertexNormals, VertexWithoutAValidFaceGetsPlusZ) {
-    test::points(1);
+    test::points(3);
     Mesh m;
     m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {5, 5, 5}, {7, 7, 7}, {0, 0, 0}, {0, 1, 0}, {1, 0, 0}};
     // 3: used by nothing; 4: only in a degenerate face; 5, 6, 7: two faces that cancel out
@@ -312,7 +312,7 @@ TEST(VertexNormals, VertexWithoutAValidFaceGetsPlusZ) {
 }
 
 TEST(Normals, ReversedWindingFlipsEveryNormal) {
-    test::points(2);
+    test::points(5);
     // Swapping corners 1 and 2 keeps corner 0, so every cross product is exactly negated and
     // every corner angle unchanged: the normals flip bit for bit. (The classic symptom of a
     // mesh wound the wrong way: lit from the side opposite the light, a dark bunny.)
@@ -333,7 +333,7 @@ TEST(Normals, ReversedWindingFlipsEveryNormal) {
 // Normals from the OBJ file
 
 TEST(EnsureVertexNormals, KeepsTheObjNormalsUnlessAskedToRecompute) {
-    test::points(2);
+    test::points(5);
     // A square in z = 0 whose file normals are deliberately not the geometric +z, so that
     // keeping them and recomputing them give visibly different results.
     const std::string text =
@@ -356,7 +356,7 @@ TEST(EnsureVertexNormals, KeepsTheObjNormalsUnlessAskedToRecompute) {
 }
 
 TEST(EnsureVertexNormals, ComputesThemWhenSomeCornerHasNone) {
-    test::points(1);
+    test::points(4);
     // One face with normals, one without: the file's normals cannot serve every corner, so
     // all are recomputed (mixing the two would shade the faces inconsistently).
     Mesh m = parse_obj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 1 0\nf 1//1 2//1 3//1\nf 1 3 4\n", "mixed.obj");
@@ -372,7 +372,7 @@ TEST(EnsureVertexNormals, ComputesThemWhenSomeCornerHasNone) {
 }
 
 TEST(VertexNormals, BunnyHasUnitNormalsPointingOutward) {
-    test::points(2);
+    test::points(6);
     // An independent check on real data: the bunny is closed and wound outward, so the
     // normal-weighted "flux" Σ n_v·(p_v − centre) over its vertices is positive, every
     // vertex normal is unit, and it agrees in direction with most of its faces.
@@ -402,7 +402,7 @@ TEST(VertexNormals, BunnyHasUnitNormalsPointingOutward) {
 // The chapter program
 
 TEST(Program, WritesItsFiles) {
-    test::points(2);
+    test::points(4);
     const fs::path dir = test::output_dir();
     const test::ProgramRun run = test::run_chapter("--out '" + dir.string() + "'");
     ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -441,7 +441,7 @@ TEST(Program, WritesItsFiles) {
 }
 
 TEST(Program, FlatLitBunnyMatchesItsGolden) {
-    test::points(2);
+    test::points(5);
     const fs::path dir = test::output_dir();
     const test::ProgramRun run = test::run_chapter("--out '" + dir.string() + "'");
     ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -452,7 +452,7 @@ TEST(Program, FlatLitBunnyMatchesItsGolden) {
 }
 
 TEST(Program, RefusesBadOptions) {
-    test::points(1);
+    test::points(2);
     const test::ProgramRun bad = test::run_chapter("--weighting volume --out /tmp/unused-ch05");
     EXPECT_EQ(bad.exit_code, 1);
     EXPECT_NE(bad.err.find("chapter-05: error:"), std::string::npos) << bad.err;

@@ -42,7 +42,7 @@ std::vector<LightInCamera> one_light(const glm::vec3& position, const glm::vec3&
 // The report's numbers
 
 TEST(ReportScene, MaterialsAndLightsAreTheReportsNumbers) {
-    test::points(1);
+    test::points(3);
     const Material m1 = report_material(1), m2 = report_material(2);
     EXPECT_EQ(m1.ambient, glm::vec3(0.0f));
     EXPECT_EQ(m1.diffuse, glm::vec3(0.5f));
@@ -66,7 +66,7 @@ TEST(ReportScene, MaterialsAndLightsAreTheReportsNumbers) {
 }
 
 TEST(LightsInCamera, OnlyTheLightsThatAreOnInCameraSpace) {
-    test::points(1);
+    test::points(3);
     Lighting lighting;
     lighting.lights = {{"a", {2, 2, 2}, {1, 0.5f, 0.25f}, 2.0f, true},
                        {"b", {9, 9, 9}, {1, 1, 1}, 1.0f, false},
@@ -86,7 +86,7 @@ TEST(LightsInCamera, OnlyTheLightsThatAreOnInCameraSpace) {
 // Eqs. (2)–(5) by hand
 
 TEST(PhongModel, HandComputedLightAtSixtyDegrees) {
-    test::points(3);
+    test::points(7);
     // Surface point (0,0,−2) facing the eye: n = (0,0,1), o = normalize(−p) = (0,0,1).
     // Light 3 units away at 60° from n in the xz plane: l = (sin 60°, 0, cos 60°).
     //   n·l = ½;  r = 2(n·l)n − l = (−sin 60°, 0, ½);  o·r = ½.
@@ -106,7 +106,7 @@ TEST(PhongModel, HandComputedLightAtSixtyDegrees) {
 }
 
 TEST(PhongModel, HandComputedMirrorAndOffMirror) {
-    test::points(2);
+    test::points(6);
     // Light straight along n, eye straight along n: r = o, so (o·r)^ρ = 1 for any ρ, and
     // material 1 gives 0 + 0.5 + 0.7 = 1.2 exactly.
     const Material m1 = report_material(1);
@@ -131,7 +131,7 @@ TEST(PhongModel, HandComputedMirrorAndOffMirror) {
 }
 
 TEST(PhongModel, ObliqueEyeHighlightOnlyInTheMirrorDirection) {
-    test::points(2);
+    test::points(5);
     // Eye 45° off n on one side, light 45° off n on the other: the highlight is full.
     // The point is (1, 0, −1), so o = (−1, 0, 1)/√2; with n = (0,0,1) the light must come from
     // l = (1, 0, 1)/√2.
@@ -149,7 +149,7 @@ TEST(PhongModel, ObliqueEyeHighlightOnlyInTheMirrorDirection) {
 }
 
 TEST(PhongModel, ColouredLightsAddAndTheAlbedoScalesAmbientAndDiffuseOnly) {
-    test::points(2);
+    test::points(4);
     // Two lights along n (n·l = 1, o·r = 1), red (1,0,0) and blue (0,0,2):
     //   colour = κ_A·a·Λ_A + κ_D·a·(L₁ + L₂) + κ_E·(L₁ + L₂)
     // with albedo a = (0.5, 1, 0.25), Λ_A = (1, 1, 0.5), test material.
@@ -165,7 +165,7 @@ TEST(PhongModel, ColouredLightsAddAndTheAlbedoScalesAmbientAndDiffuseOnly) {
 }
 
 TEST(PhongModel, NoNaNWhereTheGeometryDegenerates) {
-    test::points(3);
+    test::points(4);
     const Material m = report_material(2);
     const glm::vec3 ambient = m.ambient;  // κ_A·Λ_A with Λ_A = 1
     const glm::vec3 p(0, 0, -2), n(0, 0, 1);
@@ -195,7 +195,7 @@ TEST(PhongModel, NoNaNWhereTheGeometryDegenerates) {
 // Gouraud and Phong interpolation
 
 TEST(Interpolation, GouraudAndPhongAgreeAtTheCorners) {
-    test::points(2);
+    test::points(4);
     // At bary = a corner, Phong's interpolated position and normal are that corner's, and
     // Gouraud's colour is the corner's colour: both are the model at the corner, bit for bit.
     std::mt19937 rng(7);
@@ -218,7 +218,7 @@ TEST(Interpolation, GouraudAndPhongAgreeAtTheCorners) {
 }
 
 TEST(Interpolation, PhongFindsTheHighlightGouraudMisses) {
-    test::points(2);
+    test::points(4);
     // A triangle curved like a sphere cap (normals spread outward from its centre) with the
     // light and the eye on the axis: the mirror point is the centroid. Phong puts the full
     // highlight there; Gouraud only blends the dim corners — the classic Gouraud artefact.
@@ -244,7 +244,7 @@ TEST(Interpolation, PhongFindsTheHighlightGouraudMisses) {
 }
 
 TEST(Interpolation, InterpolatingPositionIsInterpolatingLAndO) {
-    test::points(2);
+    test::points(4);
     // The report interpolates N, L and O from the vertices. L = light − P and O = −P are
     // affine in P, so interpolated (unnormalised) L and O equal light − P(b) and −P(b), where
     // P(b) is the interpolated position: Motor's way gives the same picture with two vectors
@@ -282,7 +282,7 @@ TEST(Interpolation, InterpolatingPositionIsInterpolatingLAndO) {
 }
 
 TEST(NormalMatrix, NormalsStayPerpendicularUnderTheReportsPrintedCamera2) {
-    test::points(1);
+    test::points(4);
     // The printed camera 2 has rows (0.86, 0, 0.5), which are not quite unit: its 3×3 block
     // is not a rotation, and carrying a normal by the block itself would tilt it off its
     // surface. The inverse transpose keeps n·t = 0 for every tangent t.

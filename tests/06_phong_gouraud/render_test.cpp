@@ -92,7 +92,7 @@ bool channel_identical(const Framebuffer& a, const Framebuffer& b, int c) {
 // Lights on and off
 
 TEST(Lights, BlueOffLeavesRedAndGreenBitIdentical) {
-    test::points(3);
+    test::points(4);
     // The blue light's radiance is (0, 0, 1): its red and green contributions are exact
     // zeros, and x + 0 = x in floating point, so switching it off must not move a single bit
     // of red or green — in any shading mode — while blue changes.
@@ -117,7 +117,7 @@ TEST(Lights, BlueOffLeavesRedAndGreenBitIdentical) {
 }
 
 TEST(Lights, ALightThatIsOffIsALightThatIsNotThere) {
-    test::points(2);
+    test::points(3);
     const Mesh bunny = report_bunny();
     Lighting with = report_lighting();
     with.lights.insert(with.lights.begin() + 1, Light{"red", {0, 3, 1}, {1, 0, 0}, 2.0f, false});
@@ -134,7 +134,7 @@ TEST(Lights, ALightThatIsOffIsALightThatIsNotThere) {
 }
 
 TEST(Lights, IntensityScalesTheLightsContribution) {
-    test::points(1);
+    test::points(2);
     // Material 1 has no ambient term, so the whole colour comes from the lights and is linear
     // in their radiance: doubling the one light's intensity doubles every pixel (×2 is exact
     // in floating point, and so is every product and sum it goes through).
@@ -152,7 +152,7 @@ TEST(Lights, IntensityScalesTheLightsContribution) {
 // Energy
 
 TEST(Energy, TheUnlitSideGetsTheAmbientTermOnly) {
-    test::points(3);
+    test::points(5);
     // A sphere of radius 1 at (0,0,−3) in front of the eye (world = camera), lit by one light
     // far to the right at (100, 0, −3). With exact normals at the vertices, the interpolated
     // normal is n(b) = P(b) − centre, and n(b)·(light − P(b)) = 100·n(b).x − |n(b)|² < 0
@@ -189,7 +189,7 @@ TEST(Energy, TheUnlitSideGetsTheAmbientTermOnly) {
 }
 
 TEST(Energy, EveryPixelIsWithinTheModelsBounds) {
-    test::points(2);
+    test::points(3);
     // Each light adds between 0 and (κ_D + κ_E)·L: a pixel can be no darker than the ambient
     // term and no brighter than ambient plus every light at full strength.
     const Mesh bunny = report_bunny();
@@ -214,7 +214,7 @@ TEST(Energy, EveryPixelIsWithinTheModelsBounds) {
 }
 
 TEST(Shading, FlatGivesOneColourPerTriangle) {
-    test::points(1);
+    test::points(4);
     // One big triangle facing the eye, lit from the side: Gouraud and Phong vary across it,
     // flat does not.
     Mesh m;
@@ -238,7 +238,7 @@ TEST(Shading, FlatGivesOneColourPerTriangle) {
 }
 
 TEST(Shading, SmoothModesRefuseAMeshWithoutNormals) {
-    test::points(1);
+    test::points(2);
     Mesh bunny = load_obj(test::asset("meshes/bunny.obj"));
     Framebuffer fb(400, 400);
     ShadingOptions options;
@@ -252,7 +252,7 @@ TEST(Shading, SmoothModesRefuseAMeshWithoutNormals) {
 }
 
 TEST(Shading, CullingBackFacesLeavesTheClosedBunnyUnchanged) {
-    test::points(1);
+    test::points(2);
     // The bunny is closed and wound outward: every back face is hidden behind a front face,
     // so dropping back faces before scan conversion (what the program does, to halve the
     // work) must give the same picture, from each of the report's cameras.
@@ -271,7 +271,7 @@ TEST(Shading, CullingBackFacesLeavesTheClosedBunnyUnchanged) {
 // The bunny's pictures
 
 TEST(Golden, TheFourBunnies) {
-    test::points(3);
+    test::points(5);
     // Threshold: RMSE ≤ 1 (8-bit units) and ≤ 0.5% of the pixels off by more than 1.
     const Mesh bunny = report_bunny();
     const Lighting lighting = report_lighting();
@@ -286,7 +286,7 @@ TEST(Golden, TheFourBunnies) {
 }
 
 TEST(Program, WritesItsPictures) {
-    test::points(2);
+    test::points(4);
     const fs::path dir = test::output_dir();
     const test::ProgramRun run = test::run_chapter("--repeat 1 --out '" + dir.string() + "'");
     ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -315,7 +315,7 @@ TEST(Program, WritesItsPictures) {
 }
 
 TEST(Program, RefusesBadOptions) {
-    test::points(1);
+    test::points(2);
     for (const char* bad : {"--camera 4", "--size 0x400", "--weighting volume", "--repeat 0", "--cull front",
                             "--colour red"}) {
         const test::ProgramRun run = test::run_chapter(std::string(bad) + " --out /tmp/unused-ch06");

@@ -71,7 +71,7 @@ std::string load_error(const fs::path& path) {
 }
 
 TEST(LoadTexture, ReadsAPngTexelForTexel) {
-    motor::test::points(2);
+    motor::test::points(3);
     const fs::path dir = motor::test::output_dir();
     motor::Image image(3, 2);
     for (int j = 0; j < 2; ++j)

@@ -84,7 +84,7 @@ glm::vec2 uv_at_pixel(const std::array<glm::vec2, 3>& xy, const std::array<glm::
 }
 
 TEST(Mapping, UvIsExactAtTheCornersForBothInterpolations) {
-    motor::test::points(3);
+    motor::test::points(4);
     // Corners on pixel centres. By the fill rule a triangle covers the pixel of a corner
     // that is the top-left end of a flat top edge, or the leftmost point of a row; each
     // triangle below has one such corner, checked as corner 0, 1 and 2 in turn.
@@ -221,7 +221,7 @@ double max_error_against_ray(const std::vector<glm::vec2>& uv, const Parallelogr
 }
 
 TEST(Mapping, PerspectiveCorrectUvMatchesADoublePrecisionRayCast) {
-    motor::test::points(5);
+    motor::test::points(6);
     const Parallelogram shape;
     const Mesh mesh = shape.mesh();
     int covered = 0;
@@ -243,7 +243,7 @@ TEST(Mapping, PerspectiveCorrectUvMatchesADoublePrecisionRayCast) {
 // ---- orientation: v is up, nothing mirrored ------------------------------------------
 
 TEST(Mapping, CubeFacesShowTheTextureUprightAndUnmirrored) {
-    motor::test::points(3);
+    motor::test::points(4);
     // A 2 × 2 texture: red top-left, green top-right, blue bottom-left, white bottom-right.
     motor::Image quadrants(2, 2);
     quadrants.at(0, 0) = {255, 0, 0};

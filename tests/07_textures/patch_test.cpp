@@ -35,7 +35,7 @@ std::vector<int> chosen_patch(const Mesh& bunny) {
 }
 
 TEST(Patch, ExactlySeventyTwoFacesNearestFirstAndDeterministic) {
-    motor::test::points(3);
+    motor::test::points(4);
     const Mesh bunny = normalised_bunny();
     const std::vector<int> patch = chosen_patch(bunny);
     ASSERT_EQ(patch.size(), 72u);
@@ -83,7 +83,7 @@ Mesh strip() {
 }
 
 TEST(PlanarUvs, HandComputedOnAFlatStrip) {
-    motor::test::points(3);
+    motor::test::points(4);
     Mesh m = strip();
     motor::generate_planar_uvs(m, {0, 1, 2, 3});
     // Normal +z, so u runs along y × z = +x and v along z × x = +y. The extent is 2 × 1;
@@ -119,7 +119,7 @@ TEST(PlanarUvs, FacingUpHasMinusZAsTextureUpLikeTheCube) {
 }
 
 TEST(PlanarUvs, OnlyTheChosenFacesGetUvsAndTheyFillTheUnitSquare) {
-    motor::test::points(2);
+    motor::test::points(3);
     Mesh bunny = normalised_bunny();
     ASSERT_TRUE(bunny.uvs.empty());
     const std::vector<int> patch = chosen_patch(bunny);

@@ -39,7 +39,7 @@ const Sampler bilinear_repeat{Filter::bilinear, Wrap::repeat};
 const Sampler bilinear_clamp{Filter::bilinear, Wrap::clamp};
 
 TEST(Sampling, NearestReadsTheTexelWhoseSquareHoldsTheUv) {
-    motor::test::points(2);
+    motor::test::points(4);
     const Texture t = grid();
     // u: columns are [0, ¼), [¼, ½), [½, ¾), [¾, 1). v: row 0 (top) is v ∈ (½, 1], row 1 is [0, ½).
     expect_color(sample(t, {0.10f, 0.90f}, nearest_clamp), texel(0, 0));
@@ -56,7 +56,7 @@ TEST(Sampling, NearestReadsTheTexelWhoseSquareHoldsTheUv) {
 }
 
 TEST(Sampling, VIsUpRowZeroIsTheTopOfTheImage) {
-    motor::test::points(2);
+    motor::test::points(4);
     // An image whose top row is white and bottom row black: v near 1 must read white.
     motor::Image image(1, 2);
     image.at(0, 0) = {255, 255, 255};
@@ -67,7 +67,7 @@ TEST(Sampling, VIsUpRowZeroIsTheTopOfTheImage) {
 }
 
 TEST(Sampling, TextureFromImageDividesBy255WithoutGamma) {
-    motor::test::points(1);
+    motor::test::points(2);
     motor::Image image(2, 1);
     image.at(0, 0) = {0, 51, 255};
     image.at(1, 0) = {128, 1, 254};
@@ -80,7 +80,7 @@ TEST(Sampling, TextureFromImageDividesBy255WithoutGamma) {
 }
 
 TEST(Sampling, BilinearBlendsTheFourNearestTexelCentres) {
-    motor::test::points(3);
+    motor::test::points(5);
     const Texture t = grid();
     // At a texel centre: that texel exactly.
     expect_color(sample(t, {0.375f, 0.25f}, bilinear_clamp), texel(1, 1));
@@ -96,7 +96,7 @@ TEST(Sampling, BilinearBlendsTheFourNearestTexelCentres) {
 }
 
 TEST(Sampling, RepeatTilesAcrossTheBordersAndForNegativeAndHugeUv) {
-    motor::test::points(3);
+    motor::test::points(4);
     const Texture t = grid();
     // Bilinear at u = 0 lies halfway between the centres of the last and first columns.
     expect_color(sample(t, {0.0f, 0.75f}, bilinear_repeat), (texel(3, 0) + texel(0, 0)) * 0.5f);
@@ -116,7 +116,7 @@ TEST(Sampling, RepeatTilesAcrossTheBordersAndForNegativeAndHugeUv) {
 }
 
 TEST(Sampling, ClampExtendsTheBorderTexels) {
-    motor::test::points(3);
+    motor::test::points(4);
     const Texture t = grid();
     // Beyond the left edge: column 0; beyond the right: column 3; below v = 0: row 1.
     expect_color(sample(t, {-5.0f, 0.9f}, nearest_clamp), texel(0, 0));

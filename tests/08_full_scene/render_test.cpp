@@ -81,7 +81,7 @@ glm::dvec2 to_device(const glm::dvec3& c, double width, double height) {
 // pixels above it for camera 2. And the drawn silhouette spans exactly the columns and rows
 // of the bunny's projected vertices, computed here in double from the OBJ file.
 TEST(FullScene, ThreeCamerasPutTheBunnyWhereThePrintedMatricesSay) {
-    motor::test::points(4);
+    motor::test::points(5);
     const motor::Scene scene = load("scenes/report.json");
     // The normalisation done again, in double, from the file.
     const motor::Mesh raw = motor::load_obj(asset("meshes/bunny.obj"));
@@ -207,7 +207,7 @@ TEST(FullScene, BlueLightOffChangesOnlyTheBlueChannel) {
 // texture, the pixels that differ all lie where those 72 faces project; a white texture
 // read nearest gives albedo exactly 1, the same image as no texture at all.
 TEST(FullScene, TextureOnlyOnTheFacesThatCarryIt) {
-    motor::test::points(3);
+    motor::test::points(5);
     motor::Scene scene = load("scenes/report.json");
     scene.sampler.filter = motor::Filter::nearest;
     motor::RenderOptions options = motor::render_options(scene);
@@ -250,7 +250,7 @@ TEST(FullScene, TextureOnlyOnTheFacesThatCarryIt) {
 // the bunny (its distinct vertices, not 3 × 3,674 corners), flat once per drawn triangle,
 // Phong never before the pixel loop. And the counts add up.
 TEST(FullScene, WorkIsDoneOncePerVertexAndCountsAddUp) {
-    motor::test::points(3);
+    motor::test::points(4);
     motor::Scene scene = load("scenes/report.json");
     motor::RenderStats stats;
     for (motor::ShadingMode mode :
@@ -277,7 +277,7 @@ TEST(FullScene, WorkIsDoneOncePerVertexAndCountsAddUp) {
 // it drops more than half of the triangles: an eye at a finite distance sees less than half
 // of a closed surface (61% are back faces from camera 1).
 TEST(FullScene, BackFaceCullingKeepsTheImageOfAClosedMesh) {
-    motor::test::points(2);
+    motor::test::points(3);
     motor::Scene scene = load("scenes/report.json");
     motor::RenderStats all, culled;
     const motor::Image a = draw(scene, 0, &all).to_image();
@@ -293,7 +293,7 @@ TEST(FullScene, BackFaceCullingKeepsTheImageOfAClosedMesh) {
 // An eye inside the bunny, near plane 0.1: triangles behind the eye are dropped whole,
 // triangles through the near plane are cut, and nothing comes out NaN.
 TEST(FullScene, NearPlaneClippingIsCounted) {
-    motor::test::points(2);
+    motor::test::points(3);
     motor::Scene scene = load("scenes/report.json");
     scene.cameras[0].world_to_camera =
         motor::world_to_camera(motor::look_at_frame({0, 0.1f, 0.05f}, {0, 0.1f, -1}, {0, 1, 0}));
@@ -309,7 +309,7 @@ TEST(FullScene, NearPlaneClippingIsCounted) {
 // Chapter 06 draws a lit mesh its own way (Gouraud per corner, not per vertex); the full
 // pipeline must make the same pictures, within one 8-bit step where float sums round apart.
 TEST(FullScene, AgreesWithChapter06sDrawLitMesh) {
-    motor::test::points(2);
+    motor::test::points(3);
     motor::Scene scene = load("scenes/bench.json");
     const motor::SceneObject& o = scene.objects[0];
     for (motor::ShadingMode mode :
@@ -382,7 +382,7 @@ glm::dvec3 phong_double(const glm::dvec3& p, const glm::dvec3& n, const motor::M
 // pixel must be within one 8-bit step in each channel (the two sides round nearly equal
 // values on either side of a half).
 TEST(FullScene, BenchPixelsMatchADoublePrecisionRayCast) {
-    motor::test::points(5);
+    motor::test::points(6);
     const motor::Scene scene = load("scenes/bench.json");
     const motor::Image image = draw(scene, 0).to_image();
     const motor::Mesh& mesh = scene.objects[0].mesh;
@@ -430,7 +430,7 @@ TEST(FullScene, BenchPixelsMatchADoublePrecisionRayCast) {
 
 // Figs. 8, 9 and 10 as Motor renders them, held against the images looked at and kept.
 TEST(FullScene, FiguresMatchTheirGoldenImages) {
-    motor::test::points(3);
+    motor::test::points(4);
     motor::Scene cube = load("scenes/cube.json");
     motor::test::expect_matches_golden(draw(cube, 0).to_image(), "08_full_scene_fig8_cube");
     const motor::Scene bunny = load("scenes/report.json");

@@ -54,7 +54,7 @@ const double focal_60 = 1.0 / std::tan(3.14159265358979323846 / 6.0);
 // report.json holds the report's numbers as Motor reads them (chapters 02 and 06): the two
 // materials, the two lights, and the three cameras exactly as report_camera() gives them.
 TEST(SceneFile, ReportSceneHoldsTheReportsNumbers) {
-    motor::test::points(3);
+    motor::test::points(4);
     const motor::Scene scene = load("scenes/report.json");
     EXPECT_EQ(scene.width, 400);
     EXPECT_EQ(scene.height, 400);
@@ -215,7 +215,7 @@ TEST(SceneFile, ShadingVerticesAreTheDistinctPositionNormalPairs) {
 
 // The keys of report section 8, played in order.
 TEST(SceneFile, KeysChangeTheViewInOrder) {
-    motor::test::points(2);
+    motor::test::points(3);
     const motor::Scene scene = load("scenes/report.json");
     motor::View view = motor::initial_view(scene);
     EXPECT_EQ(view.camera, 0);

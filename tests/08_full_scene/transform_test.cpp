@@ -32,7 +32,7 @@ float max_difference(const glm::mat4& a, const glm::mat4& b) {
 // Right-handed, counter-clockwise seen from the positive axis: x→y about z, y→z about x,
 // z→x about y (the cyclic order of the axes).
 TEST(Transform, EachRotationTurnsCounterClockwiseSeenFromItsAxis) {
-    motor::test::points(2);
+    motor::test::points(3);
     const float e = 1e-6f;
     expect_near(apply(motor::rotation_z(90), {1, 0, 0}), {0, 1, 0}, e);
     expect_near(apply(motor::rotation_x(90), {0, 1, 0}), {0, 0, 1}, e);
@@ -45,7 +45,7 @@ TEST(Transform, EachRotationTurnsCounterClockwiseSeenFromItsAxis) {
 // R = Rx·Ry·Rz: on a column vector z acts first. A hand-traced case: x=90, y=90, z=0 takes
 // +x first about y (to −z), then about x (−z goes to +y).
 TEST(Transform, EulerOrderIsXYZOnTheObjectsOwnAxes) {
-    motor::test::points(2);
+    motor::test::points(4);
     expect_near(apply(motor::euler_rotation({90, 90, 0}), {1, 0, 0}), {0, 1, 0}, 1e-6f);
     // The other order (y after x) would give +x → +x → −z instead.
     expect_near(apply(motor::rotation_y(90) * motor::rotation_x(90), {1, 0, 0}), {0, 0, -1}, 1e-6f);
@@ -61,7 +61,7 @@ TEST(Transform, EulerOrderIsXYZOnTheObjectsOwnAxes) {
 // M = T · Ry(turn) · R: the turn is about the world's vertical axis through the object's
 // origin, after its own rotation, and the translation comes last.
 TEST(Transform, ModelMatrixTurnsThenTranslates) {
-    motor::test::points(2);
+    motor::test::points(3);
     const glm::mat4 m = motor::model_matrix({90, 0, 0}, {1, 2, 3}, 90);
     // +y: Rx(90) → +z; Ry(90) → +x; + (1,2,3).
     expect_near(apply(m, {0, 1, 0}), {2, 2, 3}, 1e-6f);

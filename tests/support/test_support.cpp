@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -18,6 +19,27 @@ fs::path output_dir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     fs::path dir = fs::path(MOTOR_TEST_OUTPUT_DIR) / info->test_suite_name() / info->name();
     fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+void points(int n) {
+    ::testing::Test::RecordProperty("points", n);
+    const char* only = std::getenv("MOTOR_POINTS_ONLY");
+    // An exception is the one way out of the test body from inside a helper; GoogleTest
+    // records it as a failure, which the points pass ignores.
+    if (only && std::string(only) == "1") throw std::runtime_error("points only");
+}
+
+fs::path failure_dir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    static std::string emptied;  // one test a process under CTest, but not when run by hand
+    const std::string test = std::string(info->test_suite_name()) + "." + info->name();
+    fs::path dir = fs::path(MOTOR_TEST_OUTPUT_DIR).parent_path() / "grade" / "failures" / test;
+    if (emptied != test) {
+        fs::remove_all(dir);
+        emptied = test;
+    }
     fs::create_directories(dir);
     return dir;
 }
@@ -40,17 +62,27 @@ void expect_matches_golden(const Image& image, const std::string& name, GoldenTh
     ASSERT_TRUE(fs::exists(golden)) << "no golden image " << golden
                                     << " (run with MOTOR_UPDATE_GOLDEN=1 to make it)";
     const Image expected = read_image(golden);
-    ASSERT_EQ(image.width, expected.width);
-    ASSERT_EQ(image.height, expected.height);
+    if (image.width != expected.width || image.height != expected.height) {
+        const fs::path dir = failure_dir();
+        write_png(image, dir / (name + ".rendered.png"));
+        write_png(expected, dir / (name + ".expected.png"));
+        FAIL() << name << ": rendered " << image.width << "x" << image.height << ", expected "
+               << expected.width << "x" << expected.height << "; rendered: " << (dir / (name + ".rendered.png"))
+               << ", expected: " << (dir / (name + ".expected.png"));
+    }
     const ImageError e = compare_images(image, expected);
     const bool ok = e.rmse <= threshold.max_rmse && e.pct_diff <= threshold.max_pct_diff;
     if (!ok) {
-        const fs::path dir = output_dir();
-        write_png(image, dir / (name + ".actual.png"));
-        write_png(difference_image(image, expected), dir / (name + ".diff.png"));
+        const fs::path dir = failure_dir();
+        const fs::path rendered = dir / (name + ".rendered.png");
+        const fs::path wanted = dir / (name + ".expected.png");
+        const fs::path diff = dir / (name + ".diff.png");
+        write_png(image, rendered);
+        write_png(expected, wanted);
+        write_png(difference_image(image, expected), diff);
         ADD_FAILURE() << name << ": rmse " << e.rmse << " (limit " << threshold.max_rmse
                       << "), " << e.pct_diff << "% pixels differ (limit " << threshold.max_pct_diff
-                      << "%); actual and diff images in " << dir;
+                      << "%); rendered: " << rendered << ", expected: " << wanted << ", diff: " << diff;
     }
 }
 

@@ -12,8 +12,15 @@
 
 namespace motor::test {
 
-/// Records the points a test is worth, read by `make grade` from the suite's XML result.
-inline void points(int n) { ::testing::Test::RecordProperty("points", n); }
+/// Records the points a test is worth (1–10; each chapter's suite totals 100), read by
+/// `make grade` (tools/grade.py). With MOTOR_POINTS_ONLY=1 in the environment, grade.py's
+/// first pass, it then stops the test at once, so the table of points is complete even for
+/// a test that would crash or hang.
+void points(int n);
+
+/// The folder where a failing test of the running process leaves what a student should look
+/// at (build/grade/failures/Suite.Test/, created; emptied the first time it is asked for).
+std::filesystem::path failure_dir();
 
 /// The committed assets folder.
 std::filesystem::path asset(const std::string& relative);
@@ -33,7 +40,7 @@ struct GoldenThreshold {
 };
 
 /// Compares `image` with tests/golden/`name`.png under `threshold`. On failure writes the
-/// image and a difference image to the test's output folder and says where. With
+/// rendered, the expected and a difference image to failure_dir() and names them. With
 /// MOTOR_UPDATE_GOLDEN=1 in the environment, writes the golden image instead (to be looked
 /// at before it is committed).
 void expect_matches_golden(const Image& image, const std::string& name,

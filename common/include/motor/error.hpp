@@ -2,6 +2,7 @@
 /// \file error.hpp
 /// \brief The one exception type Motor throws for bad input.
 
+#include <source_location>
 #include <stdexcept>
 #include <string>
 
@@ -25,6 +26,23 @@ public:
 private:
     std::string file_;
     int line_ = 0;
+};
+
+/// Thrown by a stub of a starter copy (make starter): the student has not written this part
+/// of chapter `chapter` yet. Not a motor::Error on purpose: a stub must not pass a test that
+/// expects bad input to be refused. what() is one line naming the chapter, the file, the line
+/// and the function to write.
+class NotImplemented : public std::logic_error {
+public:
+    /// `chapter` is the two-digit chapter number, e.g. "04"; `where` is the stub's place.
+    explicit NotImplemented(const std::string& chapter,
+                            std::source_location where = std::source_location::current());
+
+    /// The chapter whose solution is missing, e.g. "04".
+    const std::string& chapter() const { return chapter_; }
+
+private:
+    std::string chapter_;
 };
 
 }  // namespace motor

@@ -94,7 +94,9 @@ inline std::array<glm::vec2, 3> triangle_uvs(const Mesh& mesh, const Triangle& t
 /// The uv at a fragment: its barycentric weights (perspective-correct or affine, as the
 /// rasterizer made them) applied to the corners' uvs.
 inline glm::vec2 interpolate_uv(const std::array<glm::vec2, 3>& uv, const glm::vec3& bary) {
+    // BEGIN SOLUTION chapter-07
     return bary.x * uv[0] + bary.y * uv[1] + bary.z * uv[2];
+    // END SOLUTION
 }
 
 /// The position of the mesh nearest to `point` (the first such in index order): seen from
@@ -133,6 +135,7 @@ void draw_textured_mesh(const Mesh& mesh, std::span<const glm::vec4> clip, Proje
                         const RasterOptions& options, const Texture& texture,
                         const Sampler& sampler, glm::vec3 plain_albedo, Framebuffer& target,
                         TriangleIds* ids, Light&& light) {
+    // BEGIN SOLUTION chapter-07
     if (ids) ids->assign(target.color.size(), -1);
     const Viewport viewport{target.width, target.height};
     draw_mesh(mesh, clip, kind, viewport, options, [&](int t, const Fragment& f) {
@@ -146,6 +149,7 @@ void draw_textured_mesh(const Mesh& mesh, std::span<const glm::vec4> clip, Proje
         target.color[i] = light(t, f, albedo);
         if (ids) (*ids)[i] = t;
     });
+    // END SOLUTION
 }
 // [draw_textured_mesh]
 

@@ -1,0 +1,149 @@
+// Chapter 02's classic mistakes, one named test each. Each test holds eq. (1) to a
+// hand-computed answer (in double, from the frame's axes) and feeds the mistaken matrix
+// into the same check, which must refuse it.
+
+#include <cmath>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "motor/camera.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using motor::CameraFrame;
+
+/// A turned camera away from the origin: 30° about y, then 20° about its own x, eye at
+/// (1, 2, 3). Not symmetric, not on an axis: every mistake below changes its matrix.
+CameraFrame turned_frame() {
+    const double a = glm::radians(30.0), b = glm::radians(20.0);
+    const glm::dvec3 right(std::cos(a), 0, -std::sin(a));
+    const glm::dvec3 back0(std::sin(a), 0, std::cos(a));
+    const glm::dvec3 up = std::cos(b) * glm::dvec3(0, 1, 0) + std::sin(b) * back0;
+    const glm::dvec3 back = glm::cross(right, up);
+    CameraFrame f;
+    f.right = glm::vec3(right);
+    f.up = glm::vec3(up);
+    f.back = glm::vec3(back);
+    f.origin = glm::vec3(1, 2, 3);
+    return f;
+}
+
+/// p in the camera's axes, in double: ((p − e)·right, (p − e)·up, (p − e)·back).
+glm::dvec3 in_camera(const CameraFrame& f, const glm::dvec3& p) {
+    const glm::dvec3 d = p - glm::dvec3(f.origin);
+    return {glm::dot(d, glm::dvec3(f.right)), glm::dot(d, glm::dvec3(f.up)), glm::dot(d, glm::dvec3(f.back))};
+}
+
+/// The check every matrix goes through: it maps a few world points where the frame says.
+::testing::AssertionResult maps_like_the_frame(const glm::mat4& m, const CameraFrame& f) {
+    const glm::dvec3 points[] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-2, 0.5, 4}};
+    for (const glm::dvec3& p : points) {
+        const glm::dvec3 want = in_camera(f, p);
+        const glm::vec4 got = m * glm::vec4(glm::vec3(p), 1.0f);
+        if (glm::length(glm::dvec3(got) - want) > 1e-5 || got.w != 1.0f) {
+            return ::testing::AssertionFailure()
+                   << "world point (" << p.x << ", " << p.y << ", " << p.z << "): camera point ("
+                   << got.x << ", " << got.y << ", " << got.z << ", w " << got.w << "), expected ("
+                   << want.x << ", " << want.y << ", " << want.z << ", w 1)";
+        }
+    }
+    return ::testing::AssertionSuccess();
+}
+
+/// The 3×3 block of `m` transposed, its last column kept.
+glm::mat4 transposed_block(glm::mat4 m) {
+    const glm::mat4 copy = m;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) m[c][r] = copy[r][c];
+    return m;
+}
+
+}  // namespace
+
+// Eq. (1) puts the camera's axes in the ROWS of the rotation block (M_cᵀ). Writing them
+// into GLM's columns (m[i] = axis i) gives M_c, the camera→world rotation, and the camera
+// turns the opposite way.
+TEST(ClassicMistakes, CameraMatrixTransposed) {
+    motor::test::points(7);
+    const CameraFrame f = turned_frame();
+    const glm::mat4 m = motor::world_to_camera(f);
+    EXPECT_TRUE(maps_like_the_frame(m, f));
+    EXPECT_FALSE(maps_like_the_frame(transposed_block(m), f)) << "the check does not see a transposed block";
+    // The same mistake in look_at: camera 2's frame, rebuilt by look_at, turned the wrong way.
+    const CameraFrame two = motor::frame_of(motor::report_camera(2));
+    EXPECT_TRUE(maps_like_the_frame(motor::world_to_camera(two), two));
+}
+
+// The translation column is M_cᵀ·(−e), the eye's position rotated into the camera's axes,
+// not −e itself. A camera that is not turned (camera 1) hides the mistake.
+TEST(ClassicMistakes, TranslationNotRotated) {
+    motor::test::points(7);
+    const CameraFrame f = turned_frame();
+    const glm::mat4 m = motor::world_to_camera(f);
+    EXPECT_TRUE(maps_like_the_frame(m, f));
+    glm::mat4 unrotated = m;
+    unrotated[3] = glm::vec4(-f.origin, 1.0f);
+    EXPECT_FALSE(maps_like_the_frame(unrotated, f));
+    // Camera 1 is not turned: there both are the same, which is why the mistake survives
+    // until the first turned camera.
+    const CameraFrame one = motor::frame_of(motor::report_camera(1));
+    glm::mat4 one_unrotated = motor::world_to_camera(one);
+    one_unrotated[3] = glm::vec4(-one.origin, 1.0f);
+    EXPECT_TRUE(maps_like_the_frame(one_unrotated, one));
+}
+
+// The eye's position with the wrong sign, M_cᵀ·e instead of M_cᵀ·(−e): the world moves
+// away from the camera by twice the distance, behind it.
+TEST(ClassicMistakes, EyeTakenWithTheWrongSign) {
+    motor::test::points(4);
+    const CameraFrame f = turned_frame();
+    const glm::mat4 m = motor::world_to_camera(f);
+    EXPECT_TRUE(maps_like_the_frame(m, f));
+    glm::mat4 wrong = m;
+    wrong[3] = glm::vec4(glm::mat3(m) * f.origin, 1.0f);
+    EXPECT_FALSE(maps_like_the_frame(wrong, f));
+    // The eye itself must land on the camera's origin.
+    const glm::vec4 eye = m * glm::vec4(f.origin, 1.0f);
+    EXPECT_LT(glm::length(glm::vec3(eye)), 1e-5f) << "the eye lands at (" << eye.x << ", " << eye.y << ", " << eye.z << ")";
+}
+
+// GLM indexes m[column][row]: the translation written as m[row][3] lands in the bottom
+// row, where it makes w depend on the position (a "perspective" that is not one).
+TEST(ClassicMistakes, TranslationInTheBottomRow) {
+    motor::test::points(4);
+    const CameraFrame f = turned_frame();
+    const glm::mat4 m = motor::world_to_camera(f);
+    EXPECT_TRUE(maps_like_the_frame(m, f));
+    for (int row = 0; row < 3; ++row) EXPECT_EQ(m[row][3], 0.0f) << "bottom row, column " << row;
+    EXPECT_EQ(m[3][3], 1.0f);
+    glm::mat4 wrong = m;
+    for (int row = 0; row < 3; ++row) {
+        wrong[row][3] = m[3][row];
+        wrong[3][row] = 0.0f;
+    }
+    EXPECT_FALSE(maps_like_the_frame(wrong, f));
+}
+
+// right = up × back, not back × up: the other order gives a left-handed frame, a mirror
+// image of the world (determinant −1), with x flipped on the screen.
+TEST(ClassicMistakes, LookAtFrameLeftHanded) {
+    motor::test::points(4);
+    const glm::vec3 eye(1, 2, 3), target(0, 0.5f, 0), up(0, 1, 0);
+    const CameraFrame f = motor::look_at_frame(eye, target, up);
+    const double det = glm::dot(glm::dvec3(glm::cross(f.right, f.up)), glm::dvec3(f.back));
+    EXPECT_NEAR(det, 1.0, 1e-6) << "right × up must be back (right-handed)";
+    // The eye looks at the target: the target is straight ahead, on the camera's −z axis.
+    const glm::vec4 t = motor::world_to_camera(f) * glm::vec4(target, 1.0f);
+    EXPECT_NEAR(t.x, 0.0f, 1e-5f);
+    EXPECT_NEAR(t.y, 0.0f, 1e-5f);
+    EXPECT_LT(t.z, 0.0f) << "the target is behind the camera";
+    // The mistake, right = back × up: a mirrored frame, refused by the same check.
+    CameraFrame mirrored = f;
+    mirrored.right = glm::normalize(glm::cross(f.back, up));
+    const double det_mirrored =
+        glm::dot(glm::dvec3(glm::cross(mirrored.right, mirrored.up)), glm::dvec3(mirrored.back));
+    EXPECT_GT(std::abs(det_mirrored - 1.0), 1.0);
+}

@@ -1,0 +1,85 @@
+// Chapter 03's classic mistakes, one named test each. Each test holds the projection to a
+// hand-computed answer and feeds the mistaken formula into the same check, which must
+// refuse it.
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "motor/projection.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+/// The check of where a camera-space point lands: (x', y') = (x·f/−z, y·f/−z).
+::testing::AssertionResult lands_at(glm::vec2 got, glm::vec3 c, float f) {
+    const double want_x = double(c.x) * f / -double(c.z), want_y = double(c.y) * f / -double(c.z);
+    if (std::abs(got.x - want_x) < 1e-5 && std::abs(got.y - want_y) < 1e-5) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "camera point (" << c.x << ", " << c.y << ", " << c.z << "), f " << f
+                                         << ": projected to (" << got.x << ", " << got.y << "), expected ("
+                                         << want_x << ", " << want_y << ")";
+}
+
+/// The check of a device position: NDC (x, y) maps to ((x+1)/2·W, (1−y)/2·H), y down.
+::testing::AssertionResult on_the_device(const motor::ScreenVertex& v, glm::vec2 ndc, motor::Viewport vp) {
+    const double want_x = (ndc.x + 1.0) / 2.0 * vp.width, want_y = (1.0 - ndc.y) / 2.0 * vp.height;
+    if (std::abs(v.x - want_x) < 1e-3 && std::abs(v.y - want_y) < 1e-3) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "NDC (" << ndc.x << ", " << ndc.y << ") on " << vp.width << "x"
+                                         << vp.height << ": device (" << v.x << ", " << v.y << "), expected ("
+                                         << want_x << ", " << want_y << ")";
+}
+
+}  // namespace
+
+// The camera looks down −z: a point in front has z < 0, and the divide is by −z (w = −z).
+// Dividing by z mirrors the picture through its centre (x and y change sign).
+TEST(ClassicMistakes, DividingByZInsteadOfMinusZ) {
+    motor::test::points(5);
+    const float f = motor::perspective_fov(60.0f, 1.0f, 0.1f, 100.0f).focal;
+    const glm::vec3 c(0.6f, 0.3f, -2.0f);
+    EXPECT_TRUE(lands_at(motor::project_point(c, f), c, f));
+    EXPECT_FALSE(lands_at({c.x * f / c.z, c.y * f / c.z}, c, f)) << "the check does not see the mistake";
+    // The matrix path: its w must be −z, positive in front of the eye.
+    const glm::mat4 m = motor::projection_matrix(motor::perspective_fov(60.0f, 1.0f, 0.1f, 100.0f));
+    const glm::vec4 clip = m * glm::vec4(c, 1.0f);
+    EXPECT_FLOAT_EQ(clip.w, 2.0f);
+    EXPECT_TRUE(lands_at({clip.x / clip.w, clip.y / clip.w}, c, f));
+}
+
+// NDC y points up, device rows count down: y_device = (1 − y_ndc)/2·H. Without the flip
+// the bunny stands on its head.
+TEST(ClassicMistakes, YNotFlippedToTheDevice) {
+    motor::test::points(5);
+    const motor::Viewport vp{400, 300};
+    const glm::vec2 ndc(0.5f, 0.5f);  // right of and above the centre
+    const motor::ScreenVertex v =
+        motor::to_screen(glm::vec4(ndc.x * 2.0f, ndc.y * 2.0f, 0.0f, 2.0f), vp, motor::ProjectionKind::perspective);
+    EXPECT_TRUE(on_the_device(v, ndc, vp));
+    EXPECT_LT(v.y, vp.height / 2.0f) << "a point above the centre must be in the upper half (smaller y)";
+    motor::ScreenVertex unflipped = v;
+    unflipped.y = (ndc.y + 1.0f) / 2.0f * static_cast<float>(vp.height);
+    EXPECT_FALSE(on_the_device(unflipped, ndc, vp));
+    // The corners: NDC (−1, 1), the top left, is device (0, 0).
+    const motor::ScreenVertex corner =
+        motor::to_screen(glm::vec4(-1.0f, 1.0f, 0.0f, 1.0f), vp, motor::ProjectionKind::orthographic);
+    EXPECT_EQ(corner.x, 0.0f);
+    EXPECT_EQ(corner.y, 0.0f);
+}
+
+// The perspective depth key is 1/z (1/w), which is affine on the screen; −z itself is not,
+// and a key that is not affine cannot be interpolated across a triangle.
+TEST(ClassicMistakes, DepthKeyIsOneOverZNotZ) {
+    motor::test::points(3);
+    const glm::mat4 m = motor::projection_matrix(motor::perspective_fov(60.0f, 1.0f, 0.1f, 100.0f));
+    const motor::Viewport vp{400, 400};
+    for (const float z : {-0.5f, -2.0f, -7.0f}) {
+        const motor::ScreenVertex v = motor::to_screen(m * glm::vec4(0.1f, 0.2f, z, 1.0f), vp, motor::ProjectionKind::perspective);
+        EXPECT_NEAR(v.depth, 1.0f / -z, 1e-6f) << "camera z " << z;
+        EXPECT_GT(std::abs(-z - 1.0f / -z), 0.1f);  // the mistaken key (−z) would differ here
+    }
+    // Larger = nearer: the nearer of two points has the larger key.
+    const auto key = [&](float z) {
+        return motor::to_screen(m * glm::vec4(0, 0, z, 1), vp, motor::ProjectionKind::perspective).depth;
+    };
+    EXPECT_GT(key(-1.0f), key(-3.0f));
+}
