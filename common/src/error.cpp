@@ -29,14 +29,14 @@ std::string project_path(std::string file) {
     return file;
 }
 
-std::string not_implemented(const std::string& chapter, const std::source_location& where) {
+std::string not_implemented(const std::string& chapter, const char* function, const char* file, int line) {
     std::string message = "chapter " + chapter + " is not implemented yet: write ";
-    message.append(where.function_name()).append(" (").append(project_path(where.file_name()));
-    return message.append(":").append(std::to_string(where.line())).append(")");
+    message.append(function).append("() (").append(project_path(file));
+    return message.append(":").append(std::to_string(line)).append(")");
 }
 }  // namespace
 
-NotImplemented::NotImplemented(const std::string& chapter, std::source_location where)
-    : std::logic_error(not_implemented(chapter, where)), chapter_(chapter) {}
+NotImplemented::NotImplemented(const std::string& chapter, const char* function, const char* file, int line)
+    : std::logic_error(not_implemented(chapter, function, file, line)), chapter_(chapter) {}
 
 }  // namespace motor

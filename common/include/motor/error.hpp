@@ -2,7 +2,6 @@
 /// \file error.hpp
 /// \brief The one exception type Motor throws for bad input.
 
-#include <source_location>
 #include <stdexcept>
 #include <string>
 
@@ -34,9 +33,11 @@ private:
 /// and the function to write.
 class NotImplemented : public std::logic_error {
 public:
-    /// `chapter` is the two-digit chapter number, e.g. "04"; `where` is the stub's place.
-    explicit NotImplemented(const std::string& chapter,
-                            std::source_location where = std::source_location::current());
+    /// `chapter` is the two-digit chapter number, e.g. "04"; the defaults name the stub's
+    /// place. (Compiler built-ins rather than std::source_location, which the Clang 14 of
+    /// the fuzzing build cannot compile against GCC 12's library.)
+    explicit NotImplemented(const std::string& chapter, const char* function = __builtin_FUNCTION(),
+                            const char* file = __builtin_FILE(), int line = __builtin_LINE());
 
     /// The chapter whose solution is missing, e.g. "04".
     const std::string& chapter() const { return chapter_; }
