@@ -14,7 +14,7 @@ script="set terminal svg size 900,$((360 * n)) dynamic font 'DejaVu Sans,11' bac
 set output '$out/runtime_vs_error.svg'
 set multiplot layout $n,1
 set logscale y
-set xlabel 'median frame time (ms, 1 thread)'
+set xlabel 'median frame time (ms; the fast rows on the threads their name says)'
 set ylabel 'RMSE against the reference (8-bit units, log)'
 set grid
 set key top right

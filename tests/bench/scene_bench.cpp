@@ -133,6 +133,7 @@ struct Configuration {
 
 struct Row {
     std::string variant;
+    bool full_frame = true;  ///< false for re-shading, which draws no frame of its own
     int threads = 1;
     std::vector<double> medians;  ///< one per repeat
     motor::Timing timing;
@@ -224,11 +225,14 @@ std::string format_row(const Configuration& c, long long triangles, const Row& r
     return line;
 }
 
-/// Marks the rows no other row beats in both time and error (RMSE).
+/// Marks the rows no other row beats in both time and error (RMSE). Only whole frames
+/// compete: re-shading after a light toggle is faster than any frame but is not one.
 std::vector<bool> pareto_front(const std::vector<Row>& rows) {
-    std::vector<bool> front(rows.size(), true);
+    std::vector<bool> front(rows.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) front[i] = rows[i].full_frame;
     for (std::size_t i = 0; i < rows.size(); ++i)
         for (std::size_t j = 0; j < rows.size(); ++j) {
+            if (!rows[j].full_frame) continue;
             const bool no_worse = rows[j].timing.median_ms <= rows[i].timing.median_ms &&
                                   rows[j].error.rmse <= rows[i].error.rmse;
             const bool better = rows[j].timing.median_ms < rows[i].timing.median_ms ||
@@ -338,6 +342,7 @@ int main(int argc, char** argv) {
                     row.medians.push_back(t.median_ms);
                     if (r == 0) {
                         row.variant = v.name;
+                        row.full_frame = v.renderer != Renderer::reshade;
                         row.timing = t;
                         const bool one_thread = v.renderer == Renderer::plain || v.renderer == Renderer::reference;
                         row.threads = one_thread ? 1 : frame.counts().threads;
