@@ -60,22 +60,6 @@ LitColor light_point(const ShadingContext& c, const glm::vec3& point, const glm:
 
 glm::vec3 lit_with(const LitColor& lit, const glm::vec3& albedo) { return lit.specular + albedo * lit.scaled; }
 
-/// render.cpp's polygon_double_area(): the snapped fan's signed area, which decides culling.
-double polygon_double_area(const std::array<ScreenVertex, 5>& v, int count, int bits) {
-    double area = 0.0;
-    const glm::vec2 p0{snap(v[0].x, bits), snap(v[0].y, bits)};
-    for (int k = 1; k + 1 < count; ++k)
-        area += signed_double_area(p0, {snap(v[k].x, bits), snap(v[k].y, bits)},
-                                   {snap(v[k + 1].x, bits), snap(v[k + 1].y, bits)});
-    return area;
-}
-
-bool was_cut(const ClippedPolygon& polygon, const std::array<glm::vec4, 3>& clip) {
-    if (polygon.count != 3) return true;
-    for (int k = 0; k < 3; ++k)
-        if (polygon.corners[k].clip != clip[k]) return true;
-    return false;
-}
 
 /// glm's mat4 · vec4, written out in glm's order: (m0·x + m1·y) + (m2·z + m3·w).
 inline glm::vec4 times(const glm::mat4& m, float x, float y, float z, float w) {

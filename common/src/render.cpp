@@ -89,23 +89,6 @@ ObjectInCamera object_in_camera(const SceneObject& object, const glm::mat4& worl
 }
 // [object_in_camera]
 
-/// Twice the signed area of a clipped polygon on the device, after the same sub-pixel
-/// snapping the scan converter does: its sign says which way it faces.
-double polygon_double_area(const std::array<ScreenVertex, 5>& v, int count, int bits) {
-    double area = 0.0;
-    const glm::vec2 p0{snap(v[0].x, bits), snap(v[0].y, bits)};
-    for (int k = 1; k + 1 < count; ++k)
-        area += signed_double_area(p0, {snap(v[k].x, bits), snap(v[k].y, bits)},
-                                   {snap(v[k + 1].x, bits), snap(v[k + 1].y, bits)});
-    return area;
-}
-
-bool was_cut(const ClippedPolygon& polygon, const std::array<glm::vec4, 3>& clip) {
-    if (polygon.count != 3) return true;
-    for (int k = 0; k < 3; ++k)
-        if (polygon.corners[k].clip != clip[k]) return true;
-    return false;
-}
 
 /// Draws one object; per triangle: clip, project, cull, scan; per pixel: depth test, shade.
 void draw_object(const SceneObject& object, const ObjectInCamera& o, const ShadingContext& context,

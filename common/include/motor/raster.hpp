@@ -101,6 +101,27 @@ inline float snap(float v, int bits) {
     return std::round(v * scale) / scale;
 }
 
+/// Twice the signed area of a clipped polygon (a fan of `count` corners) on the device,
+/// after the sub-pixel snapping the scan converter does: its sign says which way it faces,
+/// so culling and scan conversion agree on every triangle.
+inline double polygon_double_area(const std::array<ScreenVertex, 5>& v, int count, int bits) {
+    double area = 0.0;
+    const glm::vec2 p0{snap(v[0].x, bits), snap(v[0].y, bits)};
+    for (int k = 1; k + 1 < count; ++k)
+        area += signed_double_area(p0, {snap(v[k].x, bits), snap(v[k].y, bits)},
+                                   {snap(v[k + 1].x, bits), snap(v[k + 1].y, bits)});
+    return area;
+}
+
+/// True when clipping changed the triangle whose clip-space corners are `clip`: it is no
+/// longer those three corners unchanged (cut by the near or far plane).
+inline bool was_cut(const ClippedPolygon& polygon, const std::array<glm::vec4, 3>& clip) {
+    if (polygon.count != 3) return true;
+    for (int k = 0; k < 3; ++k)
+        if (polygon.corners[k].clip != clip[k]) return true;
+    return false;
+}
+
 /// Builds the edge buffer of a convex polygon of 3 to 8 corners given in order, either
 /// winding, clipped to rows [0, height). Each edge is walked from its top vertex down, one row at a time; an
 /// edge going down on the screen belongs to the right side of a polygon that runs
