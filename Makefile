@@ -68,13 +68,13 @@ test-asan: setup
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS) -LE "slow|gl" $(CTEST_ARGS)
 
-# The graded suites (docs/grading.md). A suite that does not compile scores 0 and the others
-# still count: each is built on its own, and a stale binary is removed rather than graded.
-GRADED := $(if $(CHAPTER),$(CHAPTER),$(patsubst chapter-%,%,$(CHAPTER_TARGETS)))
+# The graded suites (docs/grading.md). tools/grade.py builds each chapter's suite on its own
+# (one that does not compile scores 0, the others still count). REFERENCE=dir grades each
+# chapter with dir's code for the other chapters (a starter copy names its own in
+# .motor-reference); REFERENCE=none grades the tree as it is.
 grade: configure
-	@for c in $(GRADED); do cmake --build $(BUILD) -j$(JOBS) --target test-$$c chapter-$$c >/dev/null 2>$(BUILD)/build-$$c.log \
-	  || { echo "grade: test-$$c does not build (errors in $(BUILD)/build-$$c.log)"; grep -m5 "error" $(BUILD)/build-$$c.log; rm -f $(BUILD)/bin/test-$$c; }; done
-	@python3 tools/grade.py --build $(BUILD) --jobs $(JOBS) $(if $(CHAPTER),--chapter $(CHAPTER))
+	@python3 tools/grade.py --build $(BUILD) --jobs $(JOBS) $(if $(CHAPTER),--chapter $(CHAPTER)) \
+	  $(if $(REFERENCE),--reference $(REFERENCE))
 
 # The pictures of the classic mistakes, into out/chapter-NN/mistake_*.png (the chapters' pages).
 mistakes: configure

@@ -14,6 +14,7 @@ add_subdirectory(fuzz_regressions)
 add_subdirectory(stress)
 add_subdirectory(fast)
 add_subdirectory(report)
+add_subdirectory(tools)  # starter copies and grading: the solution regions (label tools)
 add_subdirectory(gui)  # chapter 08's window under Xvfb (label gui)
 
 # The OpenGL reference image (tests/gl/README.md): built only where EGL and desktop GL

@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
-"""Grades the chapters: runs each graded suite, sums its points, writes the results.
+"""Grades the chapters: builds and runs each graded suite, sums its points, writes the results.
 
-Usage: grade.py [--build BUILD] [--chapter NN] [--timeout S] [--jobs N] [--out DIR] [--quiet]
+Usage: grade.py [--build BUILD] [--chapter NN] [--reference DIR|none] [--timeout S] [--jobs N]
+                [--out DIR] [--no-build] [--quiet]
 
 Every test of a graded suite states its worth with motor::test::points(N), which calls
-RecordProperty("points", N). Grading has two passes over each suite test-NN:
+RecordProperty("points", N). For each chapter NN, test-NN and chapter-NN are built on their
+own (a chapter that does not compile scores 0, the others still count; a stale binary is
+removed rather than graded). Then grading has two passes over each suite:
 
 1. The points table: the suite runs once with MOTOR_POINTS_ONLY=1, where points() records
    the points and stops the test at once, so the table is complete even for a test that
@@ -14,13 +17,21 @@ RecordProperty("points", N). Grading has two passes over each suite test-NN:
    (Not through CTest: CTest lists the tests of every suite first, and one suite that
    cannot even list its tests would stop all of them.)
 
+With a reference (--reference DIR, or the path a starter copy keeps in .motor-reference),
+each chapter is graded on this tree's code for that chapter and the reference's code for
+every other chapter, with the reference's tests/: the solution regions of the other
+chapters are put back from the reference (solution_regions.compose) in a graded copy under
+BUILD/grade/with-reference/. So a chapter's grade depends on that chapter's code alone, not
+on whether the chapters it builds on are written yet. A chapter whose graded copy is this
+tree itself is graded in BUILD.
+
 It prints one line a chapter (tests passed/total, points earned/possible) and the total,
 and writes into OUT (default BUILD/grade):
 - results.json: the Gradescope autograder format (top-level score; tests[] with name,
   score, max_score, status, output, visibility);
 - junit.xml: the same as JUnit XML (one testsuite a chapter), for CI;
 and the failing image tests write their rendered, expected and diff images into
-BUILD/grade/failures/Suite.Test/ (test_support.cpp), named in the test's output.
+<build>/grade/failures/Suite.Test/ (test_support.cpp), named in the test's output.
 Exits 1 when a graded test failed or a suite could not be run, else 0.
 """
 import argparse
@@ -36,7 +47,12 @@ import sys
 import time
 import xml.etree.ElementTree as ET
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import project_files  # noqa: E402
+import solution_regions  # noqa: E402
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
+REFERENCE_FILE = ".motor-reference"  # a starter copy's note of where its solutions are
 OUTPUT_LIMIT = 6000  # characters of a failing test's output kept in results.json
 
 
@@ -44,6 +60,99 @@ def chapters_in_tree():
     """The chapter numbers, from the chapters/NN_name folders."""
     return sorted(d.name[:2] for d in (ROOT / "chapters").iterdir()
                   if d.is_dir() and re.match(r"\d\d_", d.name))
+
+
+def build_chapters(source, build, chapters, jobs):
+    """Configures `build` from `source` if needed and builds test-NN and chapter-NN of each
+    chapter on its own; a chapter that does not build loses its stale test binary."""
+    if not (build / "CMakeCache.txt").exists():
+        build.mkdir(parents=True, exist_ok=True)
+        with open(build / "configure.log", "w") as out:
+            done = subprocess.run(["cmake", "-S", str(source), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release"],
+                                  stdout=out, stderr=subprocess.STDOUT)
+        if done.returncode != 0:
+            print(f"grade: cmake cannot configure {source} (errors in {build / 'configure.log'})")
+            (build / "CMakeCache.txt").unlink(missing_ok=True)
+            return
+    for chapter in chapters:
+        log = build / f"build-{chapter}.log"
+        with open(log, "w") as out:
+            done = subprocess.run(["cmake", "--build", str(build), "-j", str(jobs), "--target",
+                                   f"test-{chapter}", f"chapter-{chapter}"], stdout=out, stderr=subprocess.STDOUT)
+        if done.returncode != 0:
+            errors = [l for l in log.read_text(errors="replace").splitlines() if "error" in l][:5]
+            print(f"grade: test-{chapter} does not build (errors in {log})", *errors, sep="\n  ")
+            (build / "bin" / f"test-{chapter}").unlink(missing_ok=True)
+
+
+def reference_of(requested):
+    """The reference tree to grade against, or None: --reference DIR ('none': none), else
+    the one a starter copy names in .motor-reference; never this tree itself."""
+    if requested == "none":
+        return None
+    if requested is None:
+        note = ROOT / REFERENCE_FILE
+        if not note.exists():
+            return None
+        path = pathlib.Path(note.read_text().strip())
+        if not (path / "tools" / "solution_regions.py").exists():
+            print(f"grade: the reference named in {note} ({path}) is not there: grading this tree as it is, "
+                  "so a chapter also loses the tests that run through an earlier chapter's unwritten code")
+            return None
+    else:
+        path = pathlib.Path(requested)
+        if not (path / "tools" / "solution_regions.py").exists() or not (path / "chapters").is_dir():
+            sys.exit(f"grade: --reference {requested}: not a Motor tree (no tools/solution_regions.py)")
+    path = path.resolve()
+    return None if path == ROOT else path
+
+
+def graded_tree(reference, chapter, own):
+    """The files chapter `chapter` is graded on ({name: (bytes, mode)}): this tree's (`own`),
+    with the reference's tests/ and, in every marked file, the other chapters' regions
+    from the reference. Also the files where that could not be done, with why."""
+    ref_names = project_files.project_files(reference)
+    files = {n: v for n, v in own.items() if not n.startswith("tests/")}
+    files.update(project_files.read_tree(reference, [n for n in ref_names if n.startswith("tests/")]))
+    problems = []
+    for name, (data, mode) in own.items():
+        if not solution_regions.is_marked(name) or not (reference / name).is_file():
+            continue
+        try:
+            text = solution_regions.compose(data.decode(), (reference / name).read_text(), chapter, name)
+            files[name] = (text.encode(), mode)
+        except (solution_regions.MarkerError, UnicodeDecodeError) as e:
+            problems.append(str(e))
+    return files, problems
+
+
+def graded_builds(chapters, reference, build, jobs, notes):
+    """Yields (build folder, chapters graded in it), each built; grade them before the next.
+    Chapters whose graded files are the same share one build. Without a reference that is
+    BUILD; with one, BUILD too for the chapters whose graded files are this tree's, and a
+    graded copy in BUILD/grade/with-reference for the others, rewritten for each group
+    (only what changed, so that each build recompiles only that)."""
+    if reference is None:
+        build_chapters(ROOT, build, chapters, jobs)
+        yield build, chapters
+        return
+    own = project_files.read_tree(ROOT, project_files.project_files(ROOT))
+    notes.append(f"graded with the reference's code for every other chapter: {reference}")
+    groups = {}
+    for chapter in chapters:
+        files, problems = graded_tree(reference, chapter, own)
+        notes.extend(f"chapter {chapter}: {p}; that file is graded as it is" for p in problems)
+        key = None if files == own else tuple(sorted((n, hash(v)) for n, v in files.items()))
+        groups.setdefault(key, (files, []))[1].append(chapter)
+    if None in groups:
+        build_chapters(ROOT, build, groups[None][1], jobs)
+        yield build, groups[None][1]
+    copy = build / "grade" / "with-reference"
+    for key, (files, members) in groups.items():
+        if key is not None:
+            project_files.sync_tree(copy / "src", files)
+            build_chapters(copy / "src", copy / "build", members, jobs)
+            yield copy / "build", members
 
 
 def points_table(build, chapter, timeout, scratch):
@@ -146,11 +255,16 @@ def why_it_failed(output, why):
     return text
 
 
-def images_of(build, test_name):
-    """The failure images a test wrote (expect_matches_golden: build/grade/failures/)."""
+def images_of(build, test_name, failures):
+    """The failure images a test wrote (expect_matches_golden: <build>/grade/failures/),
+    moved into `failures` when they were written in another build."""
     folder = build / "grade" / "failures" / test_name
     if not folder.is_dir():
         return []
+    if folder != failures / test_name:
+        shutil.rmtree(failures / test_name, ignore_errors=True)
+        shutil.copytree(folder, failures / test_name)
+        folder = failures / test_name
     return sorted(str(p) for p in folder.glob("*.png"))
 
 
@@ -160,13 +274,28 @@ def grade(args):
     out_dir = pathlib.Path(args.out).resolve() if args.out else build / "grade"
     chapters = [args.chapter.zfill(2)] if args.chapter else chapters_in_tree()
     out_dir.mkdir(parents=True, exist_ok=True)
-    # The images of an earlier run would be read as this run's.
-    shutil.rmtree(build / "grade" / "failures", ignore_errors=True)
     scratch = out_dir / "raw"
     scratch.mkdir(exist_ok=True)
+    # The images of an earlier run would be read as this run's.
+    failures = build / "grade" / "failures"
+    shutil.rmtree(failures, ignore_errors=True)
 
-    tables = {c: points_table(build, c, args.timeout, scratch) for c in chapters}
-    results = run_tests(build, {c: t for c, t in tables.items() if t}, args.timeout, args.jobs, scratch)
+    notes, tables, results, images, built_in = [], {}, {}, {}, {}
+    reference = reference_of(args.reference)
+    if args.no_build:
+        groups = [(build, chapters)]
+    else:
+        groups = graded_builds(chapters, reference, build, args.jobs, notes)
+    for where, members in groups:
+        if where != build:
+            shutil.rmtree(where / "grade" / "failures", ignore_errors=True)
+        for c in members:
+            tables[c], built_in[c] = points_table(where, c, args.timeout, scratch), where
+        results.update(run_tests(where, {c: tables[c] for c in members if tables[c]}, args.timeout, args.jobs,
+                                 scratch))
+        for c in members:
+            for name in tables[c] or {}:
+                images[(c, name)] = images_of(where, name, failures)
 
     tests, rows, trouble = [], [], False
     for chapter in chapters:
@@ -175,8 +304,8 @@ def grade(args):
             trouble = True
             tests.append({"name": f"chapter-{chapter} builds", "score": 0, "max_score": 100,
                           "status": "failed", "visibility": "visible",
-                          "output": f"{build}/bin/test-{chapter} is missing or does not start: the chapter "
-                                    f"does not compile (see cmake --build {build} --target test-{chapter}), "
+                          "output": f"{built_in[chapter]}/bin/test-{chapter} is missing or does not start: the "
+                                    f"chapter does not compile (errors in {built_in[chapter]}/build-{chapter}.log), "
                                     f"or the suite stops before its first test (a throw before main())"})
             rows.append((chapter, 0, 1, 0, 100))
             continue
@@ -189,9 +318,8 @@ def grade(args):
             if status != "passed":
                 trouble = True
                 entry["output"] = why_it_failed(output, why)
-                images = images_of(build, name)
-                if images:
-                    entry["output"] = "images: " + ", ".join(images) + "\n" + entry["output"]
+                if images[(chapter, name)]:
+                    entry["output"] = "images: " + ", ".join(images[(chapter, name)]) + "\n" + entry["output"]
             if points == 0:
                 entry["output"] = "this test states no points (motor::test::points(N) missing)\n" + entry["output"]
             entry["extra_data"] = {"seconds": round(seconds, 3)}
@@ -208,13 +336,14 @@ def grade(args):
         summary.append(f"{chapter:<9}{passed:>5} / {count:<4}{earned:>6} / {possible:<4}")
     summary.append(f"{'total':<9}{sum(r[1] for r in rows):>5} / {sum(r[2] for r in rows):<4}"
                    f"{total_earned:>6} / {total_possible:<4}")
-    text = "\n".join(summary)
+    text = "\n".join([f"grade: {n}" for n in notes] + summary)
 
     # Gradescope's keys only; what it has no key for goes into extra_data.
     results_json = {"score": total_earned, "output": text, "visibility": "visible",
                     "stdout_visibility": "visible",
                     "execution_time": round(time.monotonic() - started),
-                    "extra_data": {"max_score": total_possible,
+                    "extra_data": {"max_score": total_possible, "notes": notes,
+                                   "built_in": {c: str(w) for c, w in built_in.items()},
                                    "chapters": {r[0]: {"passed": r[1], "tests": r[2], "score": r[3],
                                                        "max_score": r[4]} for r in rows}},
                     "tests": tests}
@@ -270,6 +399,9 @@ def main():
                         help="seconds a test may take (default 120, or GRADE_TIMEOUT)")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 2, help="tests run at once")
     parser.add_argument("--out", help="where the results go (default BUILD/grade)")
+    parser.add_argument("--reference", help="grade each chapter with this tree's code for the other chapters "
+                                            "('none': grade the tree as it is; default: .motor-reference)")
+    parser.add_argument("--no-build", action="store_true", help="grade the binaries in BUILD as they are")
     parser.add_argument("--quiet", action="store_true", help="print the table only")
     return grade(parser.parse_args())
 

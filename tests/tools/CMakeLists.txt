@@ -1,0 +1,8 @@
+# The solution-region tools behind starter copies and grading (tools/solution_regions.py):
+# stripping and composing every marked file of the project. Label `tools`; about 2 s.
+find_program(MOTOR_PYTHON3 python3)
+if(MOTOR_PYTHON3)
+  add_test(NAME tools.solution_regions
+           COMMAND ${MOTOR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_solution_regions.py)
+  set_tests_properties(tools.solution_regions PROPERTIES LABELS tools TIMEOUT 120)
+endif()

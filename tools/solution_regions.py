@@ -1,0 +1,108 @@
+"""The solution regions of the reference code: finding, stripping and composing them.
+
+The reference implementation marks each chapter's solution regions:
+
+    glm::mat4 world_to_camera(const CameraFrame& frame) {
+        // BEGIN SOLUTION chapter-02
+        ... the body ...
+        // END SOLUTION
+    }
+
+A starter copy (make_starter.py) keeps the two marker lines, renamed for the student, and
+puts a stub between them:
+
+    glm::mat4 world_to_camera(const CameraFrame& frame) {
+        // BEGIN YOUR CODE chapter-02
+        throw motor::NotImplemented("02");  // chapter 02: write this
+        // END YOUR CODE
+    }
+
+A region whose BEGIN line ends in "helpers" holds whole helper functions; in a starter copy
+it is left empty for the student's own. Because the markers stay, a grader can put any
+chapter's code back from the reference (compose()): chapter 06 is then graded on the
+student's chapter 06 and the reference's chapters 01-05, whatever state those are in.
+"""
+import re
+
+BEGIN = re.compile(r"^(\s*)// BEGIN (SOLUTION|YOUR CODE) chapter-(\d\d)( helpers)?\s*$")
+END = re.compile(r"^\s*// END (SOLUTION|YOUR CODE)\s*$")
+# Where solution regions may be: the library and the chapter programs.
+MARKED_TREES = ("common", "chapters")
+SUFFIXES = (".cpp", ".hpp", ".h")
+PRAGMAS = [
+    "// Starter code: until its stubs are written, parameters and helpers go unused.",
+    '#pragma GCC diagnostic ignored "-Wunused-parameter"',
+    '#pragma GCC diagnostic ignored "-Wunused-function"',
+    '#pragma GCC diagnostic ignored "-Wunused-variable"',
+    '#pragma GCC diagnostic ignored "-Wunused-but-set-variable"',
+]
+
+
+class MarkerError(Exception):
+    pass
+
+
+def is_marked(name):
+    """Whether the file `name` (relative to the project) may hold solution regions."""
+    return name.endswith(SUFFIXES) and name.split("/")[0] in MARKED_TREES
+
+
+def regions(text, name):
+    """[(chapter, helpers, begin_line, end_line)] of a text (line indices of the two
+    markers); checks that regions neither nest nor stay open."""
+    found, open_at = [], None
+    for i, line in enumerate(text.split("\n")):
+        m = BEGIN.match(line)
+        if m:
+            if open_at is not None:
+                raise MarkerError(f"{name}:{i + 1}: a BEGIN marker inside the region opened on line {open_at[2] + 1}")
+            open_at = (m.group(3), bool(m.group(4)), i)
+        elif END.match(line):
+            if open_at is None:
+                raise MarkerError(f"{name}:{i + 1}: an END marker without a BEGIN")
+            found.append(open_at + (i,))
+            open_at = None
+        elif re.search(r"// (BEGIN|END) (SOLUTION|YOUR CODE)", line):
+            raise MarkerError(f"{name}:{i + 1}: malformed marker (write // BEGIN SOLUTION chapter-NN)")
+    if open_at is not None:
+        raise MarkerError(f"{name}:{open_at[2] + 1}: a region that never ends (its END marker is missing)")
+    return found
+
+
+def strip(text, chapters, name):
+    """The text with the regions of `chapters` replaced by stubs between "YOUR CODE"
+    markers; and how many regions that was."""
+    lines = text.split("\n")
+    found = [r for r in regions(text, name) if r[0] in chapters]
+    for chapter, helpers, begin, end in reversed(found):
+        indent = BEGIN.match(lines[begin]).group(1)
+        if helpers:
+            body = f"{indent}// Chapter {chapter}: helper functions of your own can go here."
+        else:
+            body = f'{indent}throw motor::NotImplemented("{chapter}");  // chapter {chapter}: write this'
+        lines[begin:end + 1] = [f"{indent}// BEGIN YOUR CODE chapter-{chapter}{' helpers' if helpers else ''}",
+                                body, f"{indent}// END YOUR CODE"]
+    if found and PRAGMAS[0] not in lines:
+        last_include = max((i for i, l in enumerate(lines) if l.startswith("#include")), default=-1)
+        extra = [] if any('#include "motor/error.hpp"' in l for l in lines) else ['#include "motor/error.hpp"']
+        lines[last_include + 1:last_include + 1] = extra + [""] + PRAGMAS
+    return "\n".join(lines), len(found)
+
+
+def compose(own, reference, keep, name):
+    """`own` with the regions of every chapter but `keep` taken from `reference`: the
+    regions are matched by chapter and order. Raises MarkerError when a chapter's regions
+    differ in number (a marker line deleted or added)."""
+    own_lines, ref_lines = own.split("\n"), reference.split("\n")
+    mine, theirs = regions(own, name), regions(reference, name)
+    replace = []
+    for chapter in sorted({r[0] for r in mine + theirs} - {keep}):
+        a = [r for r in mine if r[0] == chapter]
+        b = [r for r in theirs if r[0] == chapter]
+        if len(a) != len(b):
+            raise MarkerError(f"{name}: {len(b)} chapter-{chapter} regions in the reference, {len(a)} here "
+                              "(keep the BEGIN and END lines around your code)")
+        replace += list(zip(a, b))
+    for (_, _, begin, end), (_, _, ref_begin, ref_end) in sorted(replace, key=lambda p: p[0][2], reverse=True):
+        own_lines[begin:end + 1] = ref_lines[ref_begin:ref_end + 1]
+    return "\n".join(own_lines)
