@@ -91,6 +91,8 @@ def cmd_copy(args):
     for name, n in sorted(stripped.items()):
         print(f"  {name}: {n}")
     print(f"starter: build it with  make -C {dest} test  or  make -C {dest} grade CHAPTER={chapters[0]}")
+    print(f"starter: its grade takes every other chapter's code from {ROOT} ({dest / REFERENCE_FILE}; "
+          "where that tree is missing, the copy is graded as it is)")
 
 
 def cmd_list(_args):
