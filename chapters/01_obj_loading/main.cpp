@@ -74,7 +74,8 @@ motor::Image draw_wireframe(const motor::Mesh& mesh, const std::vector<std::pair
     return image;
 }
 
-std::string vec(const glm::vec3& v) {
+// In double: the size of a box from -3e38 to 3e38 is a finite double but an infinite float.
+std::string vec(const glm::dvec3& v) {
     char text[96];
     std::snprintf(text, sizeof text, "(%.7g, %.7g, %.7g)", v.x, v.y, v.z);
     return text;
@@ -101,7 +102,8 @@ void print_statistics(const motor::Mesh& mesh) {
     if (shown < mesh.groups.size()) std::printf("    ... %zu more\n", mesh.groups.size() - shown);
     std::printf("  bounding box           min %s\n", vec(s.box.min).c_str());
     std::printf("                         max %s\n", vec(s.box.max).c_str());
-    std::printf("                         size %s\n", vec(s.box.max - s.box.min).c_str());
+    std::printf("                         size %s\n",
+                vec(glm::dvec3(s.box.max) - glm::dvec3(s.box.min)).c_str());
     std::printf("  degenerate triangles   %zu\n", s.degenerate);
     std::printf("  unreferenced vertices  %zu\n", s.unreferenced);
 }

@@ -31,7 +31,11 @@ std::string num(double v, int decimals = 2) {
 }
 
 std::string triple(const glm::vec3& v, int decimals = 2) {
-    return "(" + num(v.x, decimals) + ", " + num(v.y, decimals) + ", " + num(v.z, decimals) + ")";
+    // Appended piece by piece: the same as a chain of operator+ sets off a false -Wrestrict
+    // in GCC 12.
+    std::string text = "(";
+    text.append(num(v.x, decimals)).append(", ").append(num(v.y, decimals)).append(", ");
+    return text.append(num(v.z, decimals)).append(")");
 }
 
 void print_matrix(const glm::mat4& m) {

@@ -71,10 +71,12 @@ motor::Scene prepare(const Request& r, const std::string& assets, motor::View& v
     motor::Scene scene = motor::load_scene(motor::find_asset(r.scene, assets), {assets, r.mesh});
     const int cameras = static_cast<int>(scene.cameras.size());
     if (r.camera > cameras)
-        throw motor::Error(scene.file, "no camera " + std::to_string(r.camera) +
-                                           " (the scene has " + std::to_string(cameras) + ")");
+        throw motor::Error(scene.file, "--camera " + std::to_string(r.camera) + ": no camera " +
+                                           std::to_string(r.camera) + " (the scene has " +
+                                           std::to_string(cameras) + ")");
     if (r.material > static_cast<int>(scene.materials.size()))
-        throw motor::Error(scene.file, "no material " + std::to_string(r.material) +
+        throw motor::Error(scene.file, "--material " + std::to_string(r.material) + ": no material " +
+                                           std::to_string(r.material) +
                                            " (the scene has " +
                                            std::to_string(scene.materials.size()) + ")");
     if (r.material > 0)
@@ -193,8 +195,10 @@ int main(int argc, char** argv) {
         const std::string out = args.text("out", "out/chapter-08");
         Request r;
         r.scene = args.text("scene", r.scene);
-        r.camera = args.integer("camera", 1, 1, 3);
-        r.material = args.integer("material", 0, 1, 2);
+        // Up to what a scene file may hold; prepare() checks the scene's own count, so a
+        // scene with four cameras can be seen from camera 4.
+        r.camera = args.integer("camera", 1, 1, 1 << 20);
+        r.material = args.integer("material", 0, 1, 1 << 20);
         if (args.has("shading")) {
             const std::string s = args.choice("shading", "phong", {"flat", "gouraud", "phong"});
             r.shading = s == "flat"      ? motor::ShadingMode::flat

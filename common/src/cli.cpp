@@ -1,10 +1,12 @@
 #include "motor/cli.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
 #include "motor/error.hpp"
+#include "motor/image.hpp"
 
 namespace motor {
 
@@ -66,12 +68,27 @@ float Args::number(const std::string& name, float fallback) {
 std::pair<int, int> Args::size(const std::string& name, std::pair<int, int> fallback) {
     if (!has(name)) return fallback;
     const std::string value = text(name, "");
-    int w = 0, h = 0;
-    char tail = 0;
-    if (std::sscanf(value.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 1 || h < 1 ||
-        w > 16384 || h > 16384)
+    // Digits only, read by hand: sscanf("%dx%d") took "4294967696x400" as 400x400 (its
+    // int overflow wraps), and also a sign, spaces and "0x10".
+    const auto side = [&](std::size_t from, std::size_t to) {
+        if (from == to || to - from > 5) return 0L;
+        long n = 0;
+        for (std::size_t i = from; i < to; ++i) {
+            if (value[i] < '0' || value[i] > '9') return 0L;
+            n = 10 * n + (value[i] - '0');
+        }
+        return n;
+    };
+    const std::size_t x = value.find('x');
+    const long w = x == std::string::npos ? 0 : side(0, x);
+    const long h = x == std::string::npos ? 0 : side(x + 1, value.size());
+    if (w < 1 || h < 1 || w > 16384 || h > 16384)
         throw option_error(name, "expected WxH with 1 <= W, H <= 16384, got '" + value + "'");
-    return {w, h};
+    if (static_cast<long long>(w) * h > max_render_pixels)
+        throw option_error(name, value + " is " + std::to_string(static_cast<long long>(w) * h) +
+                                     " pixels, more than the " + std::to_string(max_render_pixels) +
+                                     " (8192x8192) Motor renders");
+    return {static_cast<int>(w), static_cast<int>(h)};
 }
 
 bool Args::on_off(const std::string& name, bool fallback) {
@@ -102,6 +119,43 @@ void Args::finish() const {
         if (!was_read) throw option_error(name, "unknown option (see the chapter's README.md)");
 }
 
+namespace {
+/// The length of the valid UTF-8 sequence at text[i], or 0 when there is none.
+std::size_t utf8_length(const std::string& text, std::size_t i) {
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+    const unsigned char lead = byte(i);
+    const std::size_t n = lead < 0xC2 ? 0 : lead < 0xE0 ? 2 : lead < 0xF0 ? 3 : lead < 0xF5 ? 4 : 0;
+    if (n == 0 || i + n > text.size()) return 0;
+    for (std::size_t k = 1; k < n; ++k)
+        if ((byte(i + k) & 0xC0) != 0x80) return 0;
+    return n;
+}
+}  // namespace
+
+std::string one_line(const std::string& message) {
+    // A message quotes what the input held: a file name with a newline, a JSON key with an
+    // escaped "\n", a PNG chunk type of random bytes. Written raw, those break the promise
+    // of one line on stderr (and a terminal shows garbage), so they are escaped here, at
+    // the one place every error passes through.
+    std::string out;
+    out.reserve(message.size());
+    for (std::size_t i = 0; i < message.size();) {
+        const auto c = static_cast<unsigned char>(message[i]);
+        if (c >= 0x20 && c < 0x7F) {
+            out += message[i++];
+        } else if (const std::size_t n = c >= 0x80 ? utf8_length(message, i) : 0; n > 0) {
+            out.append(message, i, n);
+            i += n;
+        } else {
+            char escaped[8];
+            std::snprintf(escaped, sizeof escaped, "\\x%02X", c);
+            out += escaped;
+            ++i;
+        }
+    }
+    return out;
+}
+
 int run_program(const char* program, int argc, char** argv,
                 const std::function<void(Args&)>& body) {
     try {
@@ -109,7 +163,12 @@ int run_program(const char* program, int argc, char** argv,
         body(args);
         return 0;
     } catch (const std::exception& e) {
-        std::cerr << program << ": error: " << e.what() << '\n';
+        std::cerr << program << ": error: " << one_line(e.what()) << '\n';
+        return 1;
+    } catch (...) {
+        // Not a std::exception (nothing in Motor throws one): still one line and status 1,
+        // not std::terminate's abort.
+        std::cerr << program << ": error: unexpected exception\n";
         return 1;
     }
 }

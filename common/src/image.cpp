@@ -40,7 +40,10 @@ void rename_into_place(const fs::path& tmp, const fs::path& path) {
     std::error_code ec;
     fs::rename(tmp, path, ec);
     if (ec) {
-        fs::remove(tmp, ec);
+        // Its own error code: reusing `ec` for the clean-up reported "cannot write: Success".
+        std::error_code ignored;
+        fs::remove(tmp, ignored);
+        if (fs::is_directory(path, ignored)) throw Error(path.string(), "cannot write: is a folder");
         throw Error(path.string(), "cannot write: " + ec.message());
     }
 }
@@ -95,12 +98,30 @@ void write_png(const Image& image, const fs::path& path) {
     make_parent(path);
     const fs::path tmp = temporary_beside(path);
     static_assert(sizeof(Rgb8) == 3, "stb_image_write wants packed RGB");
-    const int ok = stbi_write_png(tmp.c_str(), image.width, image.height, 3, image.pixels.data(),
-                                  image.width * 3);
-    if (!ok) {
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        throw Error(path.string(), "cannot write PNG");
+    // stb encodes to memory and Motor writes the bytes itself: stbi_write_png() ignores the
+    // results of fwrite and fclose, so on a full disk it reported success for a cut-short
+    // file, which was then renamed into place.
+    std::FILE* file = std::fopen(tmp.c_str(), "wb");
+    if (!file) throw Error(path.string(), std::string("cannot write: ") + std::strerror(errno));
+    struct Sink {
+        std::FILE* file;
+        int error = 0;  // errno of the first failed write, flush or close
+    } sink{file};
+    const auto put = [](void* context, void* data, int size) {
+        auto& s = *static_cast<Sink*>(context);
+        const auto n = static_cast<std::size_t>(size);
+        if (s.error == 0 && std::fwrite(data, 1, n, s.file) != n) s.error = errno ? errno : EIO;
+    };
+    const bool encoded = stbi_write_png_to_func(put, &sink, image.width, image.height, 3,
+                                                image.pixels.data(), image.width * 3) != 0;
+    if (std::fflush(file) != 0 && sink.error == 0) sink.error = errno ? errno : EIO;
+    if (std::fclose(file) != 0 && sink.error == 0) sink.error = errno ? errno : EIO;  // always closed
+    if (!encoded || sink.error != 0) {
+        const int why = sink.error;
+        std::error_code ignored;
+        fs::remove(tmp, ignored);
+        throw Error(path.string(), std::string("cannot write PNG") +
+                                       (why != 0 ? std::string(": ") + std::strerror(why) : std::string()));
     }
     rename_into_place(tmp, path);
 }

@@ -19,6 +19,8 @@
 #include <system_error>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "motor/error.hpp"
 
 namespace motor {
@@ -163,6 +165,10 @@ void Validator::check_line(int line, std::string_view text) {
     for (std::size_t i = 1; i < words_.size(); ++i)
         if (words_[i][0] == '#')
             fail("'#' after a statement: a comment must be on a line of its own");
+    // The OBJ format lets a '\' at the end of a line continue it on the next one;
+    // tinyobjloader does not, and would read the '\' as a number or an index.
+    if (words_.back().back() == '\\')
+        fail("a line ending in '\\' (continued on the next line) is not supported: join the two lines");
     const std::string_view keyword = words_[0];
     if (keyword == "v") element(kind_position);
     else if (keyword == "vt") element(kind_uv);
@@ -419,7 +425,85 @@ void copy_arrays(const tinyobj::attrib_t& attrib, const Checked& checked, Mesh& 
     }
 }
 
-// Every face of every shape, in file order (tinyobjloader keeps it), cut into a fan.
+// [ear_clip]
+// The polygon of `n` corners (positions `at(0)` ... `at(n-1)`) in the plane it faces, as 2D
+// points: the axis its Newell normal leans on most is dropped. `orientation` is +1 or -1,
+// the sign of the 2D winding, so that "convex" means the same for either winding.
+struct Polygon2 {
+    std::vector<std::array<double, 2>> p;
+    double orientation = 0;  // 0: no area at all (every corner on one line)
+};
+
+template <class At>
+Polygon2 project_polygon(std::size_t n, const At& at) {
+    std::array<double, 3> normal{};
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec3 a = at(i), b = at((i + 1) % n);
+        normal[0] += (double(a.y) - b.y) * (double(a.z) + b.z);
+        normal[1] += (double(a.z) - b.z) * (double(a.x) + b.x);
+        normal[2] += (double(a.x) - b.x) * (double(a.y) + b.y);
+    }
+    const std::size_t drop = std::abs(normal[0]) > std::abs(normal[1])
+                                 ? (std::abs(normal[0]) > std::abs(normal[2]) ? 0 : 2)
+                                 : (std::abs(normal[1]) > std::abs(normal[2]) ? 1 : 2);
+    Polygon2 polygon;
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec3 a = at(i);
+        const double xyz[3] = {a.x, a.y, a.z};
+        polygon.p.push_back({xyz[(drop + 1) % 3], xyz[(drop + 2) % 3]});
+    }
+    polygon.orientation = normal[drop] > 0 ? 1.0 : normal[drop] < 0 ? -1.0 : 0.0;
+    return polygon;
+}
+
+// Twice the signed area of the 2D triangle (a, b, c), times the polygon's orientation:
+// > 0 where the turn a → b → c goes the polygon's way.
+double turn(const Polygon2& polygon, std::size_t a, std::size_t b, std::size_t c) {
+    const auto& p = polygon.p;
+    return polygon.orientation * ((p[b][0] - p[a][0]) * (p[c][1] - p[a][1]) -
+                                  (p[b][1] - p[a][1]) * (p[c][0] - p[a][0]));
+}
+
+// The triangles (as corner numbers) of a polygon that is not convex, by ear clipping: a
+// corner whose turn goes the polygon's way and whose triangle with its two neighbours holds
+// no other remaining corner is cut off, until three are left. A fan would put triangles
+// outside such a polygon and cover parts of it twice. An empty result means "fan it": the
+// polygon is convex (the fan is then right and is what chapter 01 teaches), has no area, or
+// crosses itself so that no ear is left.
+std::vector<std::array<std::size_t, 3>> clip_ears(const Polygon2& polygon) {
+    const std::size_t n = polygon.p.size();
+    if (n < 4 || polygon.orientation == 0) return {};
+    bool convex = true;
+    for (std::size_t i = 0; i < n; ++i) convex = convex && turn(polygon, (i + n - 1) % n, i, (i + 1) % n) >= 0;
+    if (convex) return {};
+    std::vector<std::size_t> left(n);
+    for (std::size_t i = 0; i < n; ++i) left[i] = i;
+    std::vector<std::array<std::size_t, 3>> triangles;
+    while (left.size() > 3) {
+        const std::size_t m = left.size();
+        bool cut = false;
+        for (std::size_t k = 0; k < m && !cut; ++k) {
+            const std::size_t a = left[(k + m - 1) % m], b = left[k], c = left[(k + 1) % m];
+            if (!(turn(polygon, a, b, c) > 0)) continue;
+            bool empty = true;
+            for (std::size_t q : left)
+                if (q != a && q != b && q != c && turn(polygon, a, b, q) >= 0 &&
+                    turn(polygon, b, c, q) >= 0 && turn(polygon, c, a, q) >= 0)
+                    empty = false;
+            if (!empty) continue;
+            triangles.push_back({a, b, c});
+            left.erase(left.begin() + static_cast<std::ptrdiff_t>(k));
+            cut = true;
+        }
+        if (!cut) return {};
+    }
+    triangles.push_back({left[0], left[1], left[2]});
+    return triangles;
+}
+// [ear_clip]
+
+// Every face of every shape, in file order (tinyobjloader keeps it), cut into a fan (or,
+// when it is not convex, into ears).
 void copy_faces(const std::vector<tinyobj::shape_t>& shapes, const Checked& checked, Mesh& mesh,
                 const std::string& name) {
     std::size_t triangles = 0;
@@ -437,14 +521,24 @@ void copy_faces(const std::vector<tinyobj::shape_t>& shapes, const Checked& chec
             const auto corner = [&](std::size_t i) {
                 return to_corner(shape.mesh.indices[first + i], mesh, name, face.line);
             };
-            // [fan]
-            // BEGIN SOLUTION chapter-01
-            // The polygon c0 c1 ... c(n-1) becomes the n-2 triangles (c0, ci, ci+1): a fan
-            // around its first corner, each triangle wound like the polygon.
-            for (std::size_t i = 1; i + 1 < n; ++i)
-                mesh.triangles.push_back({{corner(0), corner(i), corner(i + 1)}, face.group});
-            // END SOLUTION
-            // [fan]
+            // A polygon that is not convex is cut into ears; a convex one is fanned.
+            const auto position = [&](std::size_t i) {
+                return mesh.positions[static_cast<std::size_t>(corner(i).position)];
+            };
+            const std::vector<std::array<std::size_t, 3>> ears =
+                n > 3 ? clip_ears(project_polygon(n, position)) : std::vector<std::array<std::size_t, 3>>{};
+            for (const auto& ear : ears)
+                mesh.triangles.push_back({{corner(ear[0]), corner(ear[1]), corner(ear[2])}, face.group});
+            if (ears.empty()) {
+                // [fan]
+                // BEGIN SOLUTION chapter-01
+                // The polygon c0 c1 ... c(n-1) becomes the n-2 triangles (c0, ci, ci+1): a fan
+                // around its first corner, each triangle wound like the polygon.
+                for (std::size_t i = 1; i + 1 < n; ++i)
+                    mesh.triangles.push_back({{corner(0), corner(i), corner(i + 1)}, face.group});
+                // END SOLUTION
+                // [fan]
+            }
             first += n;
             ++k;
         }

@@ -18,6 +18,7 @@
 #include "motor/assets.hpp"
 #include "motor/camera.hpp"
 #include "motor/error.hpp"
+#include "motor/image.hpp"
 #include "motor/obj.hpp"
 
 namespace motor {
@@ -384,6 +385,16 @@ SceneCamera read_camera(const Node& n, int index) {
     p.near = n.has("near") ? n["near"].number_above(0.0f) : 0.1f;
     p.far = n.has("far") ? n["far"].number() : 100.0f;
     if (!(p.far > p.near)) n["far"].fail("must be greater than near");
+    // Each number may be a fine float while the matrix made of them is not: 2·far·near of a
+    // far of 3e38 overflows, and a projection of infinities clips every triangle away, so
+    // the picture came out black without a word.
+    const glm::mat4 m = projection_matrix(p);
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r]))
+                n.fail("near, far and " + std::string(perspective ? "the field of view" : "half_height") +
+                       " give a projection matrix too large for a float (e.g. far 3e38: 2*far*near overflows);"
+                       " use a smaller range");
     return camera;
 }
 
@@ -541,6 +552,10 @@ Scene parse_scene(const std::string& text, const std::string& name, const fs::pa
         image.only_keys({"width", "height"});
         scene.width = image["width"].integer(1, 16384);
         scene.height = image["height"].integer(1, 16384);
+        if (static_cast<long long>(scene.width) * scene.height > max_render_pixels)
+            image.fail(std::to_string(scene.width) + "x" + std::to_string(scene.height) +
+                       " is more than the " + std::to_string(max_render_pixels) +
+                       " pixels (8192x8192) Motor renders");
     }
     if (root.has("background")) scene.background = root["background"].rgb(false);
     if (root.has("ambient")) scene.lighting.ambient = root["ambient"].rgb(false);
@@ -596,8 +611,14 @@ Scene parse_scene(const std::string& text, const std::string& name, const fs::pa
 
 Scene load_scene(const fs::path& file, const SceneLoadOptions& options) {
     std::error_code ec;
-    if (!fs::exists(file, ec)) throw Error(file.string(), "scene file not found");
-    if (fs::is_directory(file, ec)) throw Error(file.string(), "is a folder, not a scene file");
+    const fs::file_status status = fs::status(file, ec);
+    if (!fs::exists(status)) throw Error(file.string(), "scene file not found");
+    if (fs::is_directory(status)) throw Error(file.string(), "is a folder, not a scene file");
+    // Checked before the file is opened: reading a FIFO blocks for ever, /dev/zero never ends.
+    if (!fs::is_regular_file(status)) throw Error(file.string(), "is not a regular file");
+    if (const std::uintmax_t size = fs::file_size(file, ec); !ec && size > max_scene_file_bytes)
+        throw Error(file.string(), "is " + std::to_string(size) + " bytes, more than the " +
+                                       std::to_string(max_scene_file_bytes) + " a scene file may have");
     std::ifstream in(file, std::ios::binary);
     if (!in) throw Error(file.string(), "cannot be read");
     std::ostringstream text;

@@ -21,3 +21,20 @@ if(stress_slow_tests)
   gtest_discover_tests(test-stress-slow DISCOVERY_MODE PRE_TEST TEST_PREFIX "stress."
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR} PROPERTIES LABELS stress LABELS slow)
 endif()
+
+# Hostile input to the readers and the chapter programs (tests/stress/hostile/, label stress):
+# its own executable, since it runs the eight chapter programs and so depends on them.
+file(GLOB stress_hostile_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hostile/*.cpp)
+if(stress_hostile_tests)
+  add_executable(test-stress-hostile ${stress_hostile_tests})
+  target_link_libraries(test-stress-hostile PRIVATE motor motor_test_support GTest::gtest_main)
+  foreach(number 01 02 03 04 05 06 07 08)
+    target_compile_definitions(test-stress-hostile PRIVATE
+      MOTOR_CHAPTER_${number}="$<TARGET_FILE:chapter-${number}>")
+    add_dependencies(test-stress-hostile chapter-${number})
+  endforeach()
+  motor_target_settings(test-stress-hostile)
+  set_target_properties(test-stress-hostile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  gtest_discover_tests(test-stress-hostile DISCOVERY_MODE PRE_TEST TEST_PREFIX "stress."
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR} PROPERTIES LABELS stress)
+endif()

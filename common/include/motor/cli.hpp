@@ -24,7 +24,7 @@ public:
     int integer(const std::string& name, int fallback, int lo, int hi);
     /// The value of `--name` as a finite number; throws motor::Error otherwise.
     float number(const std::string& name, float fallback);
-    /// `--name WxH` as two integers in [1, 16384].
+    /// `--name WxH` as two integers in [1, 16384], at most max_render_pixels in all.
     std::pair<int, int> size(const std::string& name, std::pair<int, int> fallback);
     /// `--name on|off`.
     bool on_off(const std::string& name, bool fallback);
@@ -43,6 +43,10 @@ private:
     std::map<std::string, std::string> values_;
     std::map<std::string, bool> read_;
 };
+
+/// `message` made fit for one line of a terminal: control bytes (a newline, a tab, an
+/// escape) and bytes that are not UTF-8 become `\xNN`; valid UTF-8 is kept.
+std::string one_line(const std::string& message);
 
 /// Runs a chapter program's body and is main()'s error boundary: a motor::Error (bad
 /// input) or any other exception is printed as one line `program: error: ...` on stderr

@@ -37,6 +37,12 @@ struct Image {
     bool contains(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
 };
 
+/// The most pixels a chapter program renders (64 Mi, e.g. 8192 × 8192), whatever --size or a
+/// scene's "image" asks: a chapter-08 frame holds about 32 bytes a pixel at its peak, so
+/// 16384 × 16384 took 8 GB and would be killed by a smaller machine's OOM killer instead of
+/// getting an error. Each side may still be up to 16384 (a 16384 × 4096 strip).
+inline constexpr long long max_render_pixels = 64LL << 20;
+
 /// Writes a PNG. The file appears whole or not at all: it is written under a temporary
 /// name beside the target and renamed. Creates missing parent folders.
 /// Throws motor::Error when the file cannot be written.

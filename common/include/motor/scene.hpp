@@ -8,6 +8,7 @@
 /// uvs; textures read; cameras turned into matrices. The renderer then only reads a Scene.
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -100,6 +101,10 @@ struct SceneLoadOptions {
     std::string assets;  ///< the assets folder (a program's --assets), "" for the default
     std::string mesh;    ///< when not empty, every mesh of the scene is read from this file instead
 };
+
+/// The largest scene file load_scene reads (16 MiB; the committed ones are 3 kB): a wrong
+/// path (a mesh, a disk image) is refused before it is read.
+inline constexpr std::uintmax_t max_scene_file_bytes = std::uintmax_t{16} << 20;
 
 /// Reads a scene file. Relative paths inside it are looked up beside the scene file first,
 /// then in the assets folder. Throws motor::Error naming the file and the key's path in it
