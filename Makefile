@@ -86,7 +86,8 @@ starter:
 	@python3 tools/make_starter.py copy --dest $(DEST) $(if $(FROM),--from $(FROM),--chapter $(CHAPTER))
 
 starter-check: setup
-	@python3 tools/make_starter.py check --work $(BUILD)/starter-check --jobs $(JOBS) $(if $(CHAPTER),--chapters $(CHAPTER))
+	@python3 tools/make_starter.py check --work $(BUILD)/starter-check --reference-build $(BUILD) --jobs $(JOBS) \
+	  $(if $(CHAPTER),--chapters $(CHAPTER))
 
 # The report needs the chapter programs only (they draw its figures) and shows the benchmark
 # run recorded in docs/results/, so it needs no benchmark run: `make report-results` renews it.

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Grades the chapters: builds and runs each graded suite, sums its points, writes the results.
 
-Usage: grade.py [--build BUILD] [--chapter NN] [--reference DIR|none] [--timeout S] [--jobs N]
-                [--out DIR] [--no-build] [--quiet]
+Usage: grade.py [--build BUILD] [--chapter NN] [--reference DIR|none] [--reference-build DIR]
+                [--timeout S] [--jobs N] [--out DIR] [--no-build] [--quiet]
 
 Every test of a graded suite states its worth with motor::test::points(N), which calls
 RecordProperty("points", N). For each chapter NN, test-NN and chapter-NN are built on their
@@ -23,7 +23,9 @@ every other chapter, with the reference's tests/: the solution regions of the ot
 chapters are put back from the reference (solution_regions.compose) in a graded copy under
 BUILD/grade/with-reference/. So a chapter's grade depends on that chapter's code alone, not
 on whether the chapters it builds on are written yet. A chapter whose graded copy is this
-tree itself is graded in BUILD.
+tree itself is graded in BUILD; one whose graded copy is the reference itself (a starter
+copy's other chapters), in --reference-build when that is given (the starter check
+passes the reference's own build, so that it does not build the reference again).
 
 It prints one line a chapter (tests passed/total, points earned/possible) and the total,
 and writes into OUT (default BUILD/grade):
@@ -107,6 +109,17 @@ def reference_of(requested):
     return None if path == ROOT else path
 
 
+def reference_build_of(build):
+    """The source folder a CMake build folder was configured from, or None (not configured)."""
+    try:
+        for line in (build / "CMakeCache.txt").read_text().splitlines():
+            if line.startswith("CMAKE_HOME_DIRECTORY:"):
+                return pathlib.Path(line.split("=", 1)[1]).resolve()
+    except OSError:
+        pass
+    return None
+
+
 def graded_tree(reference, chapter, own):
     """The files chapter `chapter` is graded on ({name: (bytes, mode)}): this tree's (`own`),
     with the reference's tests/ and, in every marked file, the other chapters' regions
@@ -126,30 +139,41 @@ def graded_tree(reference, chapter, own):
     return files, problems
 
 
-def graded_builds(chapters, reference, build, jobs, notes):
+def graded_builds(chapters, reference, reference_build, build, jobs, notes):
     """Yields (build folder, chapters graded in it), each built; grade them before the next.
     Chapters whose graded files are the same share one build. Without a reference that is
-    BUILD; with one, BUILD too for the chapters whose graded files are this tree's, and a
+    BUILD; with one, BUILD too for the chapters whose graded files are this tree's,
+    `reference_build` (if given) for those whose graded files are the reference's, and a
     graded copy in BUILD/grade/with-reference for the others, rewritten for each group
     (only what changed, so that each build recompiles only that)."""
     if reference is None:
         build_chapters(ROOT, build, chapters, jobs)
         yield build, chapters
         return
-    own = project_files.read_tree(ROOT, project_files.project_files(ROOT))
+    # .motor-reference only says where the reference is: no part of what is graded.
+    own = project_files.read_tree(ROOT, [n for n in project_files.project_files(ROOT) if n != REFERENCE_FILE])
+    theirs = project_files.read_tree(reference, project_files.project_files(reference)) if reference_build else None
     notes.append(f"graded with the reference's code for every other chapter: {reference}")
     groups = {}
     for chapter in chapters:
         files, problems = graded_tree(reference, chapter, own)
         notes.extend(f"chapter {chapter}: {p}; that file is graded as it is" for p in problems)
-        key = None if files == own else tuple(sorted((n, hash(v)) for n, v in files.items()))
+        if files == own:
+            key = "own"
+        elif files == theirs:
+            key = "reference"
+        else:
+            key = tuple(sorted((n, hash(v)) for n, v in files.items()))
         groups.setdefault(key, (files, []))[1].append(chapter)
-    if None in groups:
-        build_chapters(ROOT, build, groups[None][1], jobs)
-        yield build, groups[None][1]
+    if "own" in groups:
+        build_chapters(ROOT, build, groups["own"][1], jobs)
+        yield build, groups["own"][1]
+    if "reference" in groups:
+        build_chapters(reference, reference_build, groups["reference"][1], jobs)
+        yield reference_build, groups["reference"][1]
     copy = build / "grade" / "with-reference"
     for key, (files, members) in groups.items():
-        if key is not None:
+        if key not in ("own", "reference"):
             project_files.sync_tree(copy / "src", files)
             build_chapters(copy / "src", copy / "build", members, jobs)
             yield copy / "build", members
@@ -285,7 +309,11 @@ def grade(args):
     if args.no_build:
         groups = [(build, chapters)]
     else:
-        groups = graded_builds(chapters, reference, build, args.jobs, notes)
+        reference_build = pathlib.Path(args.reference_build).resolve() if args.reference_build else None
+        if reference_build and reference_build_of(reference_build) not in (None, reference):
+            sys.exit(f"grade: --reference-build {args.reference_build} is a build of "
+                     f"{reference_build_of(reference_build)}, not of the reference {reference}")
+        groups = graded_builds(chapters, reference, reference_build, build, args.jobs, notes)
     for where, members in groups:
         if where != build:
             shutil.rmtree(where / "grade" / "failures", ignore_errors=True)
@@ -401,6 +429,8 @@ def main():
     parser.add_argument("--out", help="where the results go (default BUILD/grade)")
     parser.add_argument("--reference", help="grade each chapter with this tree's code for the other chapters "
                                             "('none': grade the tree as it is; default: .motor-reference)")
+    parser.add_argument("--reference-build", help="a build folder of the reference: a chapter whose graded "
+                                                  "code is the reference's is graded there (make starter-check)")
     parser.add_argument("--no-build", action="store_true", help="grade the binaries in BUILD as they are")
     parser.add_argument("--quiet", action="store_true", help="print the table only")
     return grade(parser.parse_args())

@@ -14,14 +14,15 @@ Usage:
       for the other chapters (tools/grade.py --reference).
   make_starter.py list
       the regions of each chapter (file, line, lines of code).
-  make_starter.py check [--work DIR] [--jobs N] [--chapters 01,04]
+  make_starter.py check [--work DIR] [--jobs N] [--chapters 01,04] [--reference-build DIR]
       the starter check (make starter-check): one copy in DIR (default build/starter-check)
       and its build folders, reused; for each chapter in turn: rewrite the copy with that
       chapter stripped (only the files that change, so the previous chapter's solution is
       back), run the copy's own grading against this tree as reference
       (it builds what changed), run the chapter's program (it must fail with one line
       naming the missing function); the stripped chapter must score below 30 of 100 and
-      every other chapter 100. Last, with every solution back, every chapter must score
+      every other chapter 100. The other chapters' graded code is then this tree's own, so
+      they are graded in this tree's build folder (--reference-build, default build/). Last, with every solution back, every chapter must score
       100 again, graded as the tree is (no reference).
 """
 import argparse
@@ -109,7 +110,7 @@ def cmd_list(_args):
             print(f"  {p}")
 
 
-def grade(tree, build, chapters, jobs, out, reference):
+def grade(tree, build, chapters, jobs, out, reference, reference_build=None):
     """{chapter: (score, max)} and {chapter: the build it was graded in}: the copy's own
     tools/grade.py over `chapters` (it builds what changed), each chapter graded with
     `reference`'s code for the others."""
@@ -118,6 +119,8 @@ def grade(tree, build, chapters, jobs, out, reference):
                "--jobs", str(jobs), "--out", str(out), "--quiet", "--timeout", "120"]
     if len(chapters) == 1:
         command += ["--chapter", chapters[0]]
+    if reference_build:
+        command += ["--reference-build", str(reference_build)]
     subprocess.run(command, stdout=subprocess.DEVNULL)
     try:
         result = json.loads((out / "results.json").read_text())
@@ -140,7 +143,8 @@ def cmd_check(args):
     for chapter in chapters:
         step = time.monotonic()
         copy_project(ROOT, tree, [chapter])  # only what changed is written
-        scores, built_in = grade(tree, build, all_chapters, jobs, out / f"strip-{chapter}", ROOT)
+        scores, built_in = grade(tree, build, all_chapters, jobs, out / f"strip-{chapter}", ROOT,
+                                 pathlib.Path(args.reference_build).resolve())
         binary = built_in.get(chapter, build) / "bin" / f"chapter-{chapter}"
         program = subprocess.run([str(binary), "--out", str(work / "program-out")],
                                  capture_output=True, text=True, timeout=300) if binary.exists() else None
@@ -188,6 +192,8 @@ def main():
     p.add_argument("--work", default=str(ROOT / "build" / "starter-check"))
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     p.add_argument("--chapters", help="only these, e.g. 01,04")
+    p.add_argument("--reference-build", default=str(ROOT / "build"),
+                   help="this tree's build folder: the chapters graded on this tree's own code are graded there")
     args = parser.parse_args()
     try:
         return {"copy": cmd_copy, "list": cmd_list, "check": cmd_check}[args.command](args) or 0

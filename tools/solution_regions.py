@@ -69,30 +69,56 @@ def regions(text, name):
     return found
 
 
+def stub(indent, chapter, helpers):
+    """The line a starter copy puts in place of a region's body."""
+    if helpers:
+        return f"{indent}// Chapter {chapter}: helper functions of your own can go here."
+    return f'{indent}throw motor::NotImplemented("{chapter}");  // chapter {chapter}: write this'
+
+
 def strip(text, chapters, name):
     """The text with the regions of `chapters` replaced by stubs between "YOUR CODE"
-    markers; and how many regions that was."""
+    markers, and the pragmas that quiet what the stubs leave unused; and how many regions
+    that was."""
     lines = text.split("\n")
     found = [r for r in regions(text, name) if r[0] in chapters]
     for chapter, helpers, begin, end in reversed(found):
         indent = BEGIN.match(lines[begin]).group(1)
-        if helpers:
-            body = f"{indent}// Chapter {chapter}: helper functions of your own can go here."
-        else:
-            body = f'{indent}throw motor::NotImplemented("{chapter}");  // chapter {chapter}: write this'
         lines[begin:end + 1] = [f"{indent}// BEGIN YOUR CODE chapter-{chapter}{' helpers' if helpers else ''}",
-                                body, f"{indent}// END YOUR CODE"]
+                                stub(indent, chapter, helpers), f"{indent}// END YOUR CODE"]
     if found and PRAGMAS[0] not in lines:
         last_include = max((i for i, l in enumerate(lines) if l.startswith("#include")), default=-1)
+        # Every marked file of the reference includes error.hpp already (so that a graded
+        # file without stubs can be the reference's byte for byte); this is for any other.
         extra = [] if any('#include "motor/error.hpp"' in l for l in lines) else ['#include "motor/error.hpp"']
         lines[last_include + 1:last_include + 1] = extra + [""] + PRAGMAS
     return "\n".join(lines), len(found)
 
 
+def has_stub(lines, name):
+    text = "\n".join(lines)
+    for chapter, helpers, begin, end in regions(text, name):
+        indent = BEGIN.match(lines[begin]).group(1)
+        if lines[begin + 1:end] == [stub(indent, chapter, helpers)]:
+            return True
+    return False
+
+
+def without_pragmas(lines):
+    """`lines` without the blank line and the pragmas strip() put in."""
+    if PRAGMAS[0] in lines:
+        at = lines.index(PRAGMAS[0])
+        if lines[at:at + len(PRAGMAS)] == PRAGMAS:
+            start = at - 1 if at > 0 and lines[at - 1] == "" else at
+            return lines[:start] + lines[at + len(PRAGMAS):]
+    return lines
+
+
 def compose(own, reference, keep, name):
     """`own` with the regions of every chapter but `keep` taken from `reference`: the
-    regions are matched by chapter and order. Raises MarkerError when a chapter's regions
-    differ in number (a marker line deleted or added)."""
+    regions are matched by chapter and order; when no stub is left, strip()'s pragmas go
+    too. Raises MarkerError when a chapter's regions differ in number (a marker line
+    deleted or added)."""
     own_lines, ref_lines = own.split("\n"), reference.split("\n")
     mine, theirs = regions(own, name), regions(reference, name)
     replace = []
@@ -105,4 +131,8 @@ def compose(own, reference, keep, name):
         replace += list(zip(a, b))
     for (_, _, begin, end), (_, _, ref_begin, ref_end) in sorted(replace, key=lambda p: p[0][2], reverse=True):
         own_lines[begin:end + 1] = ref_lines[ref_begin:ref_end + 1]
+    # With no stub left the pragmas quiet nothing, and without them a file whose code is
+    # all the reference's is the reference's file.
+    if not has_stub(own_lines, name):
+        own_lines = without_pragmas(own_lines)
     return "\n".join(own_lines)

@@ -15,6 +15,7 @@
 #include "motor/camera.hpp"
 #include "motor/canvas.hpp"
 #include "motor/cli.hpp"
+#include "motor/error.hpp"
 #include "motor/image.hpp"
 #include "motor/mesh.hpp"
 #include "motor/obj.hpp"

@@ -17,6 +17,7 @@
 #include "motor/assets.hpp"
 #include "motor/camera.hpp"
 #include "motor/cli.hpp"
+#include "motor/error.hpp"
 #include "motor/framebuffer.hpp"
 #include "motor/image.hpp"
 #include "motor/mesh.hpp"

@@ -5,6 +5,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "motor/error.hpp"
+
 namespace motor {
 
 Bounds bounds(const Mesh& mesh) {

@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "motor/error.hpp"
+
 namespace motor {
 
 namespace {

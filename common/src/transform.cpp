@@ -4,6 +4,8 @@
 
 #include <glm/trigonometric.hpp>
 
+#include "motor/error.hpp"
+
 namespace motor {
 
 namespace {

@@ -1,6 +1,7 @@
 """The solution-region tools that starter copies and grading rest on (tools/solution_regions.py),
 checked on every marked file of the project: stripping keeps the markers, composing with the
-reference puts back exactly the chapters asked for, and a deleted marker is a clear error.
+reference puts back exactly the chapters asked for (the reference's file itself when no stub
+is left), and a deleted marker is a clear error.
 
 Run: python3 tests/tools/test_solution_regions.py  (CTest: tools.solution_regions)
 """
@@ -25,12 +26,6 @@ def marked_texts():
     return texts
 
 
-def without_pragmas(text):
-    """The text's lines but what stripping adds at the top (the pragmas, the include of
-    error.hpp, a blank line)."""
-    return [l for l in text.split("\n") if l.strip() and l not in sr.PRAGMAS and l != '#include "motor/error.hpp"']
-
-
 def region_bodies(text, name, chapter):
     lines = text.split("\n")
     return [lines[b + 1:e] for c, _, b, e in sr.regions(text, name) if c == chapter]
@@ -44,6 +39,11 @@ class SolutionRegions(unittest.TestCase):
 
     def test_every_chapter_has_regions(self):
         self.assertEqual(self.chapters, [f"{c:02d}" for c in range(1, 9)])
+
+    def test_every_marked_file_includes_error_hpp(self):
+        # So that stripping adds nothing outside the regions but the pragmas.
+        for name, text in self.texts.items():
+            self.assertIn('#include "motor/error.hpp"', text.split("\n"), name)
 
     def test_stripping_keeps_the_markers_and_stubs_the_bodies(self):
         for name, text in self.texts.items():
@@ -65,10 +65,10 @@ class SolutionRegions(unittest.TestCase):
                 stripped, count = sr.strip(text, [stripped_chapter], name)
                 if not count:
                     continue
-                # Graded for another chapter: the reference's code comes back whole.
+                # Graded for another chapter: the reference's file comes back byte for byte
+                # (the stubs' pragmas go with the last stub).
                 other = next(c for c in self.chapters if c != stripped_chapter)
-                back = sr.compose(stripped, text, other, name)
-                self.assertEqual(without_pragmas(back), without_pragmas(text), name)
+                self.assertEqual(sr.compose(stripped, text, other, name), text, name)
                 # Graded for the stripped chapter itself: the stub stays.
                 kept = sr.compose(stripped, text, stripped_chapter, name)
                 self.assertEqual(kept, stripped, name)

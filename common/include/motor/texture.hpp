@@ -19,6 +19,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "motor/error.hpp"
 #include "motor/framebuffer.hpp"
 #include "motor/image.hpp"
 #include "motor/mesh.hpp"
