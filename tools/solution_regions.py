@@ -96,6 +96,7 @@ def strip(text, chapters, name):
 
 
 def has_stub(lines, name):
+    """Whether a region of `lines` still holds the stub a starter copy put there."""
     text = "\n".join(lines)
     for chapter, helpers, begin, end in regions(text, name):
         indent = BEGIN.match(lines[begin]).group(1)
