@@ -41,7 +41,6 @@ import concurrent.futures
 import json
 import os
 import pathlib
-import re
 import shutil
 import signal
 import subprocess
@@ -56,12 +55,6 @@ import solution_regions  # noqa: E402
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 REFERENCE_FILE = ".motor-reference"  # a starter copy's note of where its solutions are
 OUTPUT_LIMIT = 6000  # characters of a failing test's output kept in results.json
-
-
-def chapters_in_tree():
-    """The chapter numbers, from the chapters/NN_name folders."""
-    return sorted(d.name[:2] for d in (ROOT / "chapters").iterdir()
-                  if d.is_dir() and re.match(r"\d\d_", d.name))
 
 
 def build_chapters(source, build, chapters, jobs):
@@ -120,19 +113,18 @@ def reference_build_of(build):
     return None
 
 
-def graded_tree(reference, chapter, own):
+def graded_tree(theirs, chapter, own):
     """The files chapter `chapter` is graded on ({name: (bytes, mode)}): this tree's (`own`),
-    with the reference's tests/ and, in every marked file, the other chapters' regions
-    from the reference. Also the files where that could not be done, with why."""
-    ref_names = project_files.project_files(reference)
+    with the reference's (`theirs`) tests/ and, in every marked file, the other chapters'
+    regions from the reference. Also the files where that could not be done, with why."""
     files = {n: v for n, v in own.items() if not n.startswith("tests/")}
-    files.update(project_files.read_tree(reference, [n for n in ref_names if n.startswith("tests/")]))
+    files.update({n: v for n, v in theirs.items() if n.startswith("tests/")})
     problems = []
     for name, (data, mode) in own.items():
-        if not solution_regions.is_marked(name) or not (reference / name).is_file():
+        if not solution_regions.is_marked(name) or name not in theirs:
             continue
         try:
-            text = solution_regions.compose(data.decode(), (reference / name).read_text(), chapter, name)
+            text = solution_regions.compose(data.decode(), theirs[name][0].decode(), chapter, name)
             files[name] = (text.encode(), mode)
         except (solution_regions.MarkerError, UnicodeDecodeError) as e:
             problems.append(str(e))
@@ -152,15 +144,15 @@ def graded_builds(chapters, reference, reference_build, build, jobs, notes):
         return
     # .motor-reference only says where the reference is: no part of what is graded.
     own = project_files.read_tree(ROOT, [n for n in project_files.project_files(ROOT) if n != REFERENCE_FILE])
-    theirs = project_files.read_tree(reference, project_files.project_files(reference)) if reference_build else None
+    theirs = project_files.read_tree(reference, project_files.project_files(reference))
     notes.append(f"graded with the reference's code for every other chapter: {reference}")
     groups = {}
     for chapter in chapters:
-        files, problems = graded_tree(reference, chapter, own)
+        files, problems = graded_tree(theirs, chapter, own)
         notes.extend(f"chapter {chapter}: {p}; that file is graded as it is" for p in problems)
         if files == own:
             key = "own"
-        elif files == theirs:
+        elif reference_build and files == theirs:
             key = "reference"
         else:
             key = tuple(sorted((n, hash(v)) for n, v in files.items()))
@@ -296,7 +288,7 @@ def grade(args):
     started = time.monotonic()
     build = pathlib.Path(args.build).resolve()
     out_dir = pathlib.Path(args.out).resolve() if args.out else build / "grade"
-    chapters = [args.chapter.zfill(2)] if args.chapter else chapters_in_tree()
+    chapters = [args.chapter.zfill(2)] if args.chapter else project_files.chapters(ROOT)
     out_dir.mkdir(parents=True, exist_ok=True)
     scratch = out_dir / "raw"
     scratch.mkdir(exist_ok=True)

@@ -29,14 +29,13 @@ import argparse
 import json
 import os
 import pathlib
-import re
 import shutil
 import subprocess
 import sys
 import time
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from project_files import project_files, write_if_changed  # noqa: E402
+from project_files import chapters as chapter_numbers, project_files, write_if_changed  # noqa: E402
 from solution_regions import MARKED_TREES, SUFFIXES, MarkerError, is_marked, regions, strip  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -50,10 +49,6 @@ def marked_files(root):
         for path in sorted((root / tree).rglob("*")):
             if path.suffix in SUFFIXES and path.is_file():
                 yield path
-
-
-def chapters_of(root):
-    return sorted(d.name[:2] for d in (root / "chapters").iterdir() if d.is_dir() and re.match(r"\d\d_", d.name))
 
 
 def copy_project(source, dest, chapters):
@@ -75,7 +70,7 @@ def copy_project(source, dest, chapters):
 
 
 def cmd_copy(args):
-    all_chapters = chapters_of(ROOT)
+    all_chapters = chapter_numbers(ROOT)
     first = (args.from_ or args.chapter).zfill(2)
     if first not in all_chapters:
         sys.exit(f"make_starter: no chapter {first} (chapters: {' '.join(all_chapters)})")
@@ -103,7 +98,7 @@ def cmd_list(_args):
         for chapter, helpers, begin, end in regions(path.read_text(), name):
             per_chapter.setdefault(chapter, []).append(
                 f"{name}:{begin + 1} ({end - begin - 1} lines{', helpers' if helpers else ''})")
-    for chapter in chapters_of(ROOT):
+    for chapter in chapter_numbers(ROOT):
         places = per_chapter.get(chapter, [])
         print(f"chapter {chapter}: {len(places)} regions")
         for p in places:
@@ -135,7 +130,7 @@ def cmd_check(args):
     jobs = args.jobs
     work = pathlib.Path(args.work).resolve()
     tree, build, out = work / "src", work / "build", work / "grade"
-    all_chapters = chapters_of(ROOT)
+    all_chapters = chapter_numbers(ROOT)
     chapters = [c.zfill(2) for c in args.chapters.split(",")] if args.chapters else all_chapters
     clock = time.monotonic()
     print(f"starter-check: copy in {tree}, built in {build} (and {build}/grade/with-reference)")

@@ -1,5 +1,6 @@
 """The files of the project, and writing a copy of them that an incremental build can reuse."""
 import pathlib
+import re
 import subprocess
 
 # What never belongs in a copy: build folders, outputs, downloaded meshes (as .gitignore).
@@ -27,6 +28,12 @@ def project_files(source):
     if names is None:
         names = set(str(p.relative_to(source)) for p in source.rglob("*") if p.is_file())
     return sorted(n for n in names if not skipped(n) and (source / n).is_file())
+
+
+def chapters(source):
+    """The chapter numbers of the tree `source`, from its chapters/NN_name folders."""
+    return sorted(d.name[:2] for d in (pathlib.Path(source) / "chapters").iterdir()
+                  if d.is_dir() and re.match(r"\d\d_", d.name))
 
 
 def write_if_changed(path, data):
