@@ -12,6 +12,11 @@ add_chapter(08 full_scene)
 # SDL2 window.cpp is a stub that says so, and everything else builds the same.
 if(TARGET chapter-08)
   target_sources(chapter-08 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/08_full_scene/window.cpp)
+  # --renderer fast, where the tree has the fast renderer (a starter copy does not: then the
+  # program draws with render(), the renderer the chapter teaches).
+  if(TARGET motor_fast)
+    target_link_libraries(chapter-08 PRIVATE motor_fast)
+  endif()
   if(MOTOR_HAVE_SDL2)
     target_link_libraries(chapter-08 PRIVATE PkgConfig::SDL2)
     target_compile_definitions(chapter-08 PRIVATE MOTOR_HAVE_SDL2=1)

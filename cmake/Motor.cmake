@@ -36,8 +36,10 @@ function(add_chapter number name)
     return()
   endif()
 
+  # A chapter's program is built on the course and the programs' plumbing; chapter 08 also
+  # on the fast renderer where the tree has it (its CMake line below, in chapters/).
   add_executable(chapter-${number} ${folder}/main.cpp)
-  target_link_libraries(chapter-${number} PRIVATE motor)
+  target_link_libraries(chapter-${number} PRIVATE motor_course motor_plumbing)
   motor_target_settings(chapter-${number})
   set_target_properties(chapter-${number} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 

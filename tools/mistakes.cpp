@@ -32,7 +32,7 @@
 #include "motor/render.hpp"
 #include "motor/scene.hpp"
 #include "motor/shading.hpp"
-#include "motor/stopwatch.hpp"
+#include "motor/timing.hpp"
 #include "motor/texture.hpp"
 #include "motor/transform.hpp"
 

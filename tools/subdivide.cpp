@@ -25,7 +25,7 @@
 #include "motor/cli.hpp"
 #include "motor/error.hpp"
 #include "motor/obj.hpp"
-#include "motor/stopwatch.hpp"
+#include "motor/timing.hpp"
 
 namespace {
 

@@ -19,7 +19,7 @@
 #include "motor/image.hpp"
 #include "motor/mesh.hpp"
 #include "motor/obj.hpp"
-#include "motor/stopwatch.hpp"
+#include "motor/timing.hpp"
 
 namespace {
 

@@ -16,7 +16,7 @@
 #include "motor/mesh.hpp"
 #include "motor/obj.hpp"
 #include "motor/report.hpp"
-#include "motor/stopwatch.hpp"
+#include "motor/timing.hpp"
 #include "motor/svg.hpp"
 
 namespace {

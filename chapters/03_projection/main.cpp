@@ -22,7 +22,7 @@
 #include "motor/pipeline.hpp"
 #include "motor/projection.hpp"
 #include "motor/report.hpp"
-#include "motor/stopwatch.hpp"
+#include "motor/timing.hpp"
 #include "motor/svg.hpp"
 
 namespace {

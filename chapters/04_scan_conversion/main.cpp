@@ -27,7 +27,7 @@
 #include "motor/pipeline.hpp"
 #include "motor/projection.hpp"
 #include "motor/raster.hpp"
-#include "motor/stopwatch.hpp"
+#include "motor/timing.hpp"
 #include "motor/svg.hpp"
 
 #include "report_buffer.hpp"

@@ -25,7 +25,7 @@
 #include "motor/obj.hpp"
 #include "motor/pipeline.hpp"
 #include "motor/projection.hpp"
-#include "motor/stopwatch.hpp"
+#include "motor/timing.hpp"
 
 namespace fs = std::filesystem;
 using namespace motor;

@@ -24,7 +24,7 @@
 #include "motor/projection.hpp"
 #include "motor/report.hpp"
 #include "motor/shading.hpp"
-#include "motor/stopwatch.hpp"
+#include "motor/timing.hpp"
 
 namespace fs = std::filesystem;
 using namespace motor;

@@ -21,7 +21,7 @@
 #include "motor/pipeline.hpp"
 #include "motor/projection.hpp"
 #include "motor/shading.hpp"
-#include "motor/stopwatch.hpp"
+#include "motor/timing.hpp"
 #include "motor/texture.hpp"
 
 namespace {

@@ -10,13 +10,13 @@
 #include "motor/cli.hpp"
 #include "motor/controls.hpp"
 #include "motor/error.hpp"
-#include "motor/fast_render.hpp"
 #include "motor/framebuffer.hpp"
 #include "motor/image.hpp"
 #include "motor/memory.hpp"
 #include "motor/render.hpp"
 #include "motor/scene.hpp"
-#include "motor/stopwatch.hpp"
+#include "motor/timing.hpp"
+#include "frame_renderer.hpp"
 #include "window.hpp"
 
 namespace {
@@ -127,7 +127,7 @@ void write(const motor::Framebuffer& frame, const std::string& path) {
 }
 
 /// Which renderer --frames times: the fast one (fast_render.hpp, the same image bit for
-/// bit) or the plain one this chapter's text walks through (render.hpp).
+/// bit; where the tree has it) or the plain one this chapter's text walks through (render.hpp).
 struct Timed {
     bool fast = true;  ///< render_fast() rather than render()
     int threads = 0;   ///< the fast renderer's threads; 0 = every core
@@ -140,14 +140,8 @@ void time_frames(const motor::Scene& scene, const motor::View& view, int frames,
     const bool phase_peak = motor::reset_peak_resident();
     motor::Framebuffer frame(scene.width, scene.height);
     const motor::RenderOptions options = motor::render_options(scene);
-    const motor::FastScene prepared = motor::prepare_fast(scene);
-    motor::FastFrame kept;
-    motor::FastOptions fast;
-    fast.threads = timed.threads;
-    auto draw = [&] {
-        return timed.fast ? motor::render_fast(prepared, view.camera, options, frame, fast, &kept)
-                          : motor::render(scene, view.camera, options, frame);
-    };
+    chapter08::FrameRenderer renderer(scene, timed.fast, timed.threads);
+    auto draw = [&] { return renderer.draw(view.camera, options, frame); };
     draw();
     std::vector<double> ms;
     for (int i = 0; i < frames; ++i) ms.push_back(draw().times.total_ms);
@@ -160,7 +154,7 @@ void time_frames(const motor::Scene& scene, const motor::View& view, int frames,
     constexpr double mb = 1024.0 * 1024.0;
     std::printf("  renderer %s, %d thread(s); mesh data %.1f MB, framebuffer %.1f MB; peak resident %.1f MB "
                 "after loading",
-                timed.fast ? "fast" : "plain", timed.fast ? kept.counts().threads : 1, mesh / mb, framebuffer / mb,
+                renderer.name(), renderer.threads_used(), mesh / mb, framebuffer / mb,
                 loaded_peak / mb);
     if (phase_peak) {
         const double rendering_peak = static_cast<double>(motor::peak_resident_bytes());
@@ -216,6 +210,8 @@ int main(int argc, char** argv) {
         const int frames = args.integer("frames", 0, 1, 100000);
         Timed timed;
         timed.fast = args.choice("renderer", "fast", {"fast", "plain"}) == "fast";
+        if (timed.fast && !chapter08::FrameRenderer::fast_available() && args.has("renderer"))
+            throw motor::Error("", "--renderer fast: this tree has no fast renderer (a starter copy)");
         timed.threads = args.integer("threads", 0, 0, 256);
         const bool one_view = args.has("scene") || args.has("camera") || args.has("material") ||
                               args.has("shading") || args.has("rotate-y") || args.has("blue") ||

@@ -24,11 +24,11 @@ void run_window(motor::Scene&, motor::Controls, const WindowOptions&) {
 
 #include <SDL.h>
 
-#include "motor/fast_render.hpp"
 #include "motor/framebuffer.hpp"
 #include "motor/image.hpp"
 #include "motor/overlay.hpp"
 #include "motor/render.hpp"
+#include "frame_renderer.hpp"
 
 namespace chapter08 {
 
@@ -123,7 +123,7 @@ struct Pending {
 class Viewer {
 public:
     Viewer(motor::Scene& scene, motor::Controls controls, const WindowOptions& options)
-        : scene_(scene), controls_(controls), options_(options), fast_(motor::prepare_fast(scene)) {
+        : scene_(scene), controls_(controls), options_(options), drawer_(scene) {
         const std::string title = "Motor chapter 08: " + scene.file + " (1 2 3 R B M S T, Q quits)";
         window_.reset(SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED,
                                        scene.width, scene.height, SDL_WINDOW_RESIZABLE));
@@ -177,11 +177,10 @@ private:
             motor::apply_controls(scene_, controls_);
             // The visibility buffer still holds every triangle where it was: only a light
             // changed, and the size did not (a resize asks for rasterise).
-            const bool reshade = work == Work::reshade && buffers_.can_reshade();
+            const bool reshade = work == Work::reshade && drawer_.can_reshade();
             const motor::RenderStats stats =
-                reshade ? motor::reshade(fast_, buffers_, frame_)
-                        : motor::render_fast(fast_, controls_.view.camera, motor::render_options(scene_),
-                                             frame_, {}, &buffers_);
+                reshade ? drawer_.reshade(frame_)
+                        : drawer_.draw(controls_.view.camera, motor::render_options(scene_), frame_);
             ++frames_;
             char line[96];
             std::snprintf(line, sizeof line, "last frame %.1f ms (%s)", stats.times.total_ms,
@@ -238,13 +237,12 @@ private:
     motor::Scene& scene_;
     motor::Controls controls_;
     WindowOptions options_;
-    motor::FastScene fast_;
     SdlVideo video_;
     WindowPtr window_;
     RendererPtr renderer_;
     TexturePtr texture_;
     motor::Framebuffer frame_;
-    motor::FastFrame buffers_;  ///< the last frame's visibility buffer, for reshade()
+    FrameRenderer drawer_;  ///< the fast renderer where there is one: it keeps the last frame for reshade()
     int frames_ = 0;
     std::string frame_line_;  ///< the last frame's time, for the overlay
     std::string keys_;    ///< the controls pressed so far, as `--keys` would spell them

@@ -39,7 +39,7 @@
 #include "motor/reference.hpp"
 #include "motor/render.hpp"
 #include "motor/scene.hpp"
-#include "motor/stopwatch.hpp"
+#include "motor/timing.hpp"
 
 namespace {
 
@@ -84,8 +84,6 @@ std::vector<Variant> variants() {
         plain("flat", [](RenderOptions& o) { o.shading = ShadingMode::flat; }),
         plain("blinn-phong", [](RenderOptions& o) { o.specular = SpecularModel::blinn_phong; }),
         plain("cull-back", [](RenderOptions& o) { o.raster.cull = CullMode::back; }),
-        plain("fast-pow", [](RenderOptions& o) { o.math = MathMode::fast_pow; }),
-        plain("fast-pow-normalize", [](RenderOptions& o) { o.math = MathMode::fast; }),
     };
     // Float against double: the reference renderer is the pipeline in double precision;
     // its row times it (its error is 0 by definition: it is what the others are held to).

@@ -6,11 +6,15 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 
 # The code under test gets coverage instrumentation and the sanitizers; the fuzz targets
-# also get libFuzzer's main. Every other program in this build folder links libmotor too,
+# also get libFuzzer's main. Every other program in this build folder links the libraries of common/ too,
 # so the sanitizer runtimes go with it (INTERFACE link options).
 set(MOTOR_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all
                           -fno-omit-frame-pointer -g)
-target_compile_options(motor PRIVATE -fsanitize=fuzzer-no-link ${MOTOR_FUZZ_SANITIZERS})
+foreach(layer motor_course motor_plumbing motor_measure motor_fast)
+  if(TARGET ${layer})
+    target_compile_options(${layer} PRIVATE -fsanitize=fuzzer-no-link ${MOTOR_FUZZ_SANITIZERS})
+  endif()
+endforeach()
 target_link_options(motor INTERFACE -fsanitize=address,undefined)
 
 # stb_image instrumented (see stb_image_instrumented.cpp): third-party code, its warnings off.

@@ -31,7 +31,7 @@
 #include "motor/error.hpp"
 #include "motor/image.hpp"
 #include "motor/obj.hpp"
-#include "motor/stopwatch.hpp"
+#include "motor/timing.hpp"
 
 namespace {
 

@@ -81,11 +81,11 @@ TEST(FastMath, FastShadingStaysFiniteAndCloseOnRandomPoints) {
     for (int i = 0; i < 20000; ++i) {
         const glm::vec3 p(uniform(-1, 1), uniform(-1, 1), uniform(-4, -2));
         const glm::vec3 n = motor::safe_normalize(glm::vec3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)));
-        const auto shade = [&](motor::MathMode math) {
-            return motor::phong_model(m, glm::vec3(1), p, n, glm::vec3(1), lights, motor::SpecularModel::phong, math);
+        const auto shade = [&]<class Math>(Math) {
+            return motor::illumination<Math>(m, glm::vec3(1), p, n, glm::vec3(1), lights, motor::SpecularModel::phong);
         };
-        const glm::vec3 exact = shade(motor::MathMode::exact);
-        const glm::vec3 fast_pow = shade(motor::MathMode::fast_pow), fast = shade(motor::MathMode::fast);
+        const glm::vec3 exact = shade(motor::StandardMath{});
+        const glm::vec3 fast_pow = shade(motor::FastPowMath{}), fast = shade(motor::FastMath{});
         for (int c = 0; c < 3; ++c) {
             ASSERT_TRUE(std::isfinite(fast[c]) && std::isfinite(fast_pow[c]));
             worst_pow = std::max(worst_pow, static_cast<double>(std::fabs(fast_pow[c] - exact[c])));

@@ -5,4 +5,7 @@ if(MOTOR_PYTHON3)
   add_test(NAME tools.solution_regions
            COMMAND ${MOTOR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_solution_regions.py)
   set_tests_properties(tools.solution_regions PROPERTIES LABELS tools TIMEOUT 120)
+  # The layers of common/ include only downwards, and the course nothing beyond its libraries.
+  add_test(NAME tools.layers COMMAND ${MOTOR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_layers.py)
+  set_tests_properties(tools.layers PROPERTIES LABELS tools TIMEOUT 60)
 endif()

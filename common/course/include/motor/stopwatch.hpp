@@ -1,10 +1,8 @@
 #pragma once
 /// \file stopwatch.hpp
-/// \brief Wall-clock timing of a program's stages, and the median of repeated runs.
+/// \brief A wall-clock stopwatch: how a frame measures its own stages (render.hpp's StageTimes).
 
 #include <chrono>
-#include <string>
-#include <vector>
 
 namespace motor {
 
@@ -23,19 +21,5 @@ public:
 private:
     std::chrono::steady_clock::time_point start_;
 };
-
-/// Summary of repeated timings.
-struct Timing {
-    double median_ms = 0;  ///< median
-    double min_ms = 0;     ///< fastest
-    double max_ms = 0;     ///< slowest
-};
-
-/// Median, minimum and maximum of a set of timings (empty input gives zeros).
-Timing summarize(std::vector<double> samples_ms);
-
-/// Prints one line "  stage   12.345 ms  (what it made)" to stdout: how a chapter program
-/// reports each of its stages.
-void report_stage(const std::string& stage, double ms, const std::string& detail = "");
 
 }  // namespace motor

@@ -38,9 +38,9 @@ struct LitColor {
 LitColor light_point(const ShadingContext& c, const glm::vec3& point, const glm::vec3& n) {
     // BEGIN SOLUTION chapter-08
     const glm::vec3 none =
-        phong_model(c.material, glm::vec3(0.0f), point, n, c.ambient_light, c.lights, c.specular, c.math);
+        phong_model(c.material, glm::vec3(0.0f), point, n, c.ambient_light, c.lights, c.specular);
     const glm::vec3 white =
-        phong_model(c.material, glm::vec3(1.0f), point, n, c.ambient_light, c.lights, c.specular, c.math);
+        phong_model(c.material, glm::vec3(1.0f), point, n, c.ambient_light, c.lights, c.specular);
     return {none, white - none};
     // END SOLUTION
 }
@@ -174,9 +174,8 @@ void draw_object(const SceneObject& object, const ObjectInCamera& o, const Shadi
                     break;
                 case ShadingMode::phong:
                     color = phong_model(context.material, albedo, interpolate(position, f.bary),
-                                        normalize_with(context.math, interpolate(normal, f.bary)),
-                                        context.ambient_light, context.lights, context.specular,
-                                        context.math);
+                                        safe_normalize(interpolate(normal, f.bary)),
+                                        context.ambient_light, context.lights, context.specular);
                     break;
             }
             target.color[target.index(f.x, f.y)] = glm::clamp(color, 0.0f, 1.0f);
@@ -216,7 +215,7 @@ RenderStats render(const Scene& scene, int camera, const RenderOptions& options,
     for (const SceneObject& object : scene.objects) {
         const SceneMaterial& material = scene.materials[static_cast<std::size_t>(object.material)];
         const ShadingContext context{material.material, glm::vec3(1.0f), scene.lighting.ambient,
-                                     lights, options.specular, options.math};
+                                     lights, options.specular};
         stage.restart();
         const ObjectInCamera o =
             object_in_camera(object, cam.world_to_camera, camera_to_clip, context, options.shading);

@@ -17,7 +17,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-#include "motor/fast_math.hpp"
+#include "motor/error.hpp"
 #include "motor/framebuffer.hpp"
 #include "motor/mesh.hpp"
 #include "motor/projection.hpp"
@@ -82,8 +82,21 @@ std::vector<LightInCamera> lights_in_camera(const Lighting& lighting, const glm:
 /// `v` scaled to unit length, or (0,0,0) when its length is zero (or not finite), where
 /// glm::normalize would return NaN.
 inline glm::vec3 safe_normalize(const glm::vec3& v) {
-    return ExactMath::normalize(v);
+    const float length_squared = glm::dot(v, v);
+    if (!(length_squared > 0.0f) || !std::isfinite(length_squared)) return glm::vec3(0.0f);
+    return v / std::sqrt(length_squared);
 }
+
+/// The square roots and powers the illumination model takes: std::sqrt (through
+/// safe_normalize) and std::pow. The model is written once, as a template on this, so that a
+/// renderer built for speed evaluates the very same formula with cheaper approximations of
+/// the two; the course only ever uses this one.
+struct StandardMath {
+    /// safe_normalize().
+    static glm::vec3 normalize(const glm::vec3& v) { return safe_normalize(v); }
+    /// x^p.
+    static float pow(float x, float p) { return std::pow(x, p); }
+};
 
 /// Eqs. (2)–(5) at a camera-space point (the eye is at the origin, o = normalize(−point)); n must be unit;
 /// `albedo` multiplies the ambient and diffuse coefficients (a texel, or (1,1,1)).
@@ -92,10 +105,38 @@ inline glm::vec3 safe_normalize(const glm::vec3& v) {
 /// (the framebuffer clamps when it makes the 8-bit image).
 /// A light at the point itself (l of zero length) adds nothing; an eye at the point (o of
 /// zero length) sees no highlight; a zero n gets the ambient term only. None gives NaN.
-/// `math` chooses `std::sqrt` and `std::pow` or the approximations of fast_math.hpp.
+/// `Math` gives the square roots and powers (StandardMath: std::sqrt and std::pow).
+// [phong_model]
+template <class Math = StandardMath>
+glm::vec3 illumination(const Material& m, const glm::vec3& albedo, const glm::vec3& point, const glm::vec3& n,
+                       const glm::vec3& ambient_light, std::span<const LightInCamera> lights, SpecularModel model) {
+    // BEGIN SOLUTION chapter-06
+    glm::vec3 color = m.ambient * albedo * ambient_light;            // eq. (2)
+    const glm::vec3 o = Math::normalize(-point);                     // towards the eye
+    const bool has_view_direction = glm::dot(o, o) > 0.0f;          // false: eye at the point
+    for (const LightInCamera& light : lights) {
+        const glm::vec3 l = Math::normalize(light.position - point);  // towards the light
+        const float n_dot_l = glm::dot(n, l);
+        if (!(n_dot_l > 0.0f)) continue;  // lit from behind or grazing: neither term
+        color += m.diffuse * albedo * light.radiance * n_dot_l;      // eq. (3)
+        if (!has_view_direction) continue;
+        float cosine;
+        if (model == SpecularModel::phong) {
+            const glm::vec3 r = 2.0f * n_dot_l * n - l;              // l mirrored about n
+            cosine = glm::dot(o, r);
+        } else {
+            cosine = glm::dot(n, Math::normalize(l + o));            // Blinn's half vector
+        }
+        if (cosine > 0.0f) color += m.specular * light.radiance * Math::pow(cosine, m.shininess);  // (4)–(5)
+    }
+    return color;
+    // END SOLUTION
+}
+// [phong_model]
+
+/// illumination() with StandardMath: the model as the course evaluates it.
 glm::vec3 phong_model(const Material& m, const glm::vec3& albedo, const glm::vec3& point, const glm::vec3& n,
-                      const glm::vec3& ambient_light, std::span<const LightInCamera> lights, SpecularModel model,
-                      MathMode math = MathMode::exact);
+                      const glm::vec3& ambient_light, std::span<const LightInCamera> lights, SpecularModel model);
 
 /// Everything the illumination model needs besides the point and its normal.
 struct ShadingContext {
@@ -104,12 +145,11 @@ struct ShadingContext {
     glm::vec3 ambient_light{1.0f};      ///< Λ_A
     std::vector<LightInCamera> lights;  ///< lights that are on, camera space
     SpecularModel specular = SpecularModel::phong;  ///< which specular term
-    MathMode math = MathMode::exact;                ///< exact or approximate sqrt and pow
 };
 
-/// phong_model() with the context's material, lights, specular model and math.
+/// phong_model() with the context's material, lights and specular model.
 inline glm::vec3 shade_point(const ShadingContext& c, const glm::vec3& point, const glm::vec3& n) {
-    return phong_model(c.material, c.albedo, point, n, c.ambient_light, c.lights, c.specular, c.math);
+    return phong_model(c.material, c.albedo, point, n, c.ambient_light, c.lights, c.specular);
 }
 
 /// Blends three corner values with barycentric weights: v₀·b.x + v₁·b.y + v₂·b.z.
@@ -141,7 +181,7 @@ inline glm::vec3 gouraud_fragment(const std::array<glm::vec3, 3>& corner_colors,
 /// Phong, per pixel: position and normal interpolated with the fragment's weights, the
 /// normal renormalised, then the illumination model evaluated there.
 inline glm::vec3 phong_fragment(const ShadingContext& context, const CameraTriangle& t, const glm::vec3& bary) {
-    return shade_point(context, interpolate(t.position, bary), normalize_with(context.math, interpolate(t.normal, bary)));
+    return shade_point(context, interpolate(t.position, bary), safe_normalize(interpolate(t.normal, bary)));
 }
 // [interpolation]
 

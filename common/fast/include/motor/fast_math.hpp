@@ -26,11 +26,14 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include "motor/shading.hpp"
+
 namespace motor {
 
-/// How the illumination model takes square roots and powers.
+/// How the illumination model takes square roots and powers: the `Math` of
+/// illumination() (shading.hpp), chosen at run time.
 enum class MathMode {
-    exact,     ///< std::sqrt and std::pow
+    exact,     ///< std::sqrt and std::pow (StandardMath)
     fast_pow,  ///< approx_pow() for the highlight, exact normalisation
     fast,      ///< approx_pow() and approx_inverse_sqrt() for every normalisation
 };
@@ -69,22 +72,10 @@ inline float approx_pow(float x, float p) {
     return approx_exp2(std::fmin(p * approx_log2(x), 0.0f));
 }
 
-/// The exact path's square root and power, as the illumination model calls them.
-struct ExactMath {
-    /// `v` scaled to unit length, (0,0,0) when its length is zero or not finite.
-    static glm::vec3 normalize(const glm::vec3& v) {
-        const float length_squared = glm::dot(v, v);
-        if (!(length_squared > 0.0f) || !std::isfinite(length_squared)) return glm::vec3(0.0f);
-        return v / std::sqrt(length_squared);
-    }
-    /// x^p.
-    static float pow(float x, float p) { return std::pow(x, p); }
-};
-
 /// The exact normalisation with approx_pow().
 struct FastPowMath {
-    /// ExactMath::normalize().
-    static glm::vec3 normalize(const glm::vec3& v) { return ExactMath::normalize(v); }
+    /// safe_normalize(), as StandardMath.
+    static glm::vec3 normalize(const glm::vec3& v) { return safe_normalize(v); }
     /// x^p for 0 < x ≤ 1, p ≥ 0.
     static float pow(float x, float p) { return approx_pow(x, p); }
 };
@@ -103,7 +94,7 @@ struct FastMath {
 
 /// normalize() of the chosen MathMode (only MathMode::fast approximates it).
 inline glm::vec3 normalize_with(MathMode math, const glm::vec3& v) {
-    return math == MathMode::fast ? FastMath::normalize(v) : ExactMath::normalize(v);
+    return math == MathMode::fast ? FastMath::normalize(v) : safe_normalize(v);
 }
 
 }  // namespace motor

@@ -1,4 +1,4 @@
-#include "motor/stopwatch.hpp"
+#include "motor/timing.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -1546,8 +1546,7 @@ int thread_index() {
 }
 
 bool fast_path_supports(const RenderOptions& options) {
-    return options.raster.stepping == EdgeStepping::direct && options.raster.subpixel_bits >= 0 &&
-           options.math == MathMode::exact;
+    return options.raster.stepping == EdgeStepping::direct && options.raster.subpixel_bits >= 0;
 }
 
 /// The shading contexts of a frame: material, lights in camera space, texture.

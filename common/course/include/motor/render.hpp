@@ -28,7 +28,6 @@ struct RenderOptions {
     RasterOptions raster;  ///< interpolation, edge stepping, sub-pixel bits, culling
     Sampler sampler;       ///< texture filter and wrap
     bool textures = true;  ///< false: no face is textured (albedo 1 everywhere)
-    MathMode math = MathMode::exact;  ///< exact or approximate sqrt and pow in the illumination model
 };
 
 /// The options a scene file asks for.

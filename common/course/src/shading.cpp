@@ -48,45 +48,9 @@ std::vector<LightInCamera> lights_in_camera(const Lighting& lighting, const glm:
     // END SOLUTION
 }
 
-namespace {
-
-// [phong_model]
-/// Eqs. (2)–(5), with the square roots and powers of `Math` (ExactMath or FastMath).
-template <class Math>
-glm::vec3 illumination(const Material& m, const glm::vec3& albedo, const glm::vec3& point, const glm::vec3& n,
-                       const glm::vec3& ambient_light, std::span<const LightInCamera> lights, SpecularModel model) {
-    // BEGIN SOLUTION chapter-06
-    glm::vec3 color = m.ambient * albedo * ambient_light;            // eq. (2)
-    const glm::vec3 o = Math::normalize(-point);                     // towards the eye
-    const bool has_view_direction = glm::dot(o, o) > 0.0f;          // false: eye at the point
-    for (const LightInCamera& light : lights) {
-        const glm::vec3 l = Math::normalize(light.position - point);  // towards the light
-        const float n_dot_l = glm::dot(n, l);
-        if (!(n_dot_l > 0.0f)) continue;  // lit from behind or grazing: neither term
-        color += m.diffuse * albedo * light.radiance * n_dot_l;      // eq. (3)
-        if (!has_view_direction) continue;
-        float cosine;
-        if (model == SpecularModel::phong) {
-            const glm::vec3 r = 2.0f * n_dot_l * n - l;              // l mirrored about n
-            cosine = glm::dot(o, r);
-        } else {
-            cosine = glm::dot(n, Math::normalize(l + o));            // Blinn's half vector
-        }
-        if (cosine > 0.0f) color += m.specular * light.radiance * Math::pow(cosine, m.shininess);  // (4)–(5)
-    }
-    return color;
-    // END SOLUTION
-}
-// [phong_model]
-
-}  // namespace
-
 glm::vec3 phong_model(const Material& m, const glm::vec3& albedo, const glm::vec3& point, const glm::vec3& n,
-                      const glm::vec3& ambient_light, std::span<const LightInCamera> lights, SpecularModel model,
-                      MathMode math) {
-    if (math == MathMode::fast) return illumination<FastMath>(m, albedo, point, n, ambient_light, lights, model);
-    if (math == MathMode::fast_pow) return illumination<FastPowMath>(m, albedo, point, n, ambient_light, lights, model);
-    return illumination<ExactMath>(m, albedo, point, n, ambient_light, lights, model);
+                      const glm::vec3& ambient_light, std::span<const LightInCamera> lights, SpecularModel model) {
+    return illumination<StandardMath>(m, albedo, point, n, ambient_light, lights, model);
 }
 
 std::array<glm::vec3, 3> gouraud_corner_colors(const ShadingContext& context, const CameraTriangle& t) {

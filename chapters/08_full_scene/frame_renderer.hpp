@@ -1,0 +1,99 @@
+#pragma once
+// Chapter 08's renderer: the fast renderer where the tree has it (fast/, the same image bit
+// for bit as render(), with every skip and on every core), else render(), the frame this
+// chapter walks through. A starter copy has no fast renderer (it would show the answers), so
+// its program draws with render(); this file is the one place that choice is made.
+
+#include "motor/render.hpp"
+#include "motor/scene.hpp"
+
+#ifdef MOTOR_HAVE_FAST_RENDERER
+#include "motor/fast_render.hpp"
+#endif
+
+namespace chapter08 {
+
+/// Draws frames of one scene, keeping what the next frame can reuse.
+class FrameRenderer {
+public:
+    /// `fast`: use the fast renderer when there is one; `threads`: its threads (0 = every core).
+    /// The scene must outlive the renderer, and its meshes must not change.
+    explicit FrameRenderer(const motor::Scene& scene, bool fast = true, int threads = 0)
+        : scene_(scene) {
+#ifdef MOTOR_HAVE_FAST_RENDERER
+        fast_ = fast;
+        options_.threads = threads;
+        if (fast_) prepared_ = motor::prepare_fast(scene);
+#else
+        (void)fast;
+        (void)threads;
+#endif
+    }
+
+    /// True when this tree has the fast renderer.
+    static constexpr bool fast_available() {
+#ifdef MOTOR_HAVE_FAST_RENDERER
+        return true;
+#else
+        return false;
+#endif
+    }
+
+    /// The scene from `camera` (0-based) into `target`.
+    motor::RenderStats draw(int camera, const motor::RenderOptions& options, motor::Framebuffer& target) {
+#ifdef MOTOR_HAVE_FAST_RENDERER
+        if (fast_) return motor::render_fast(prepared_, camera, options, target, options_, &kept_);
+#endif
+        return motor::render(scene_, camera, options, target);
+    }
+
+    /// True when the last frame can be shaded again with new lights without rasterising.
+    bool can_reshade() const {
+#ifdef MOTOR_HAVE_FAST_RENDERER
+        return fast_ && kept_.can_reshade();
+#else
+        return false;
+#endif
+    }
+
+    /// The last frame shaded again with the scene's lights as they are now (can_reshade()
+    /// must be true; `target` is the framebuffer that frame was drawn into).
+    motor::RenderStats reshade(motor::Framebuffer& target) {
+#ifdef MOTOR_HAVE_FAST_RENDERER
+        return motor::reshade(prepared_, kept_, target, options_);
+#else
+        (void)target;
+        throw motor::Error("", "reshade: this build has no fast renderer");
+#endif
+    }
+
+    /// "fast" or "plain": what draw() uses.
+    const char* name() const { return uses_fast() ? "fast" : "plain"; }
+
+    /// The threads the last frame used.
+    int threads_used() const {
+#ifdef MOTOR_HAVE_FAST_RENDERER
+        if (fast_) return kept_.counts().threads;
+#endif
+        return 1;
+    }
+
+private:
+    bool uses_fast() const {
+#ifdef MOTOR_HAVE_FAST_RENDERER
+        return fast_;
+#else
+        return false;
+#endif
+    }
+
+    const motor::Scene& scene_;
+#ifdef MOTOR_HAVE_FAST_RENDERER
+    bool fast_ = true;
+    motor::FastOptions options_;
+    motor::FastScene prepared_;
+    motor::FastFrame kept_;
+#endif
+};
+
+}  // namespace chapter08
