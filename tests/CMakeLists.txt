@@ -9,18 +9,30 @@ target_compile_definitions(motor_test_support PUBLIC
   MOTOR_TEST_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 motor_target_settings(motor_test_support)
 
-add_subdirectory(bench)
 add_subdirectory(fuzz_regressions)
-add_subdirectory(stress)
-add_subdirectory(fast)
 add_subdirectory(report)
 add_subdirectory(tools)  # starter copies and grading: the solution regions (label tools)
-add_subdirectory(gui)  # chapter 08's window under Xvfb (label gui)
+
+# The suites of the renderers a starter copy leaves out (tools/make_starter.py): the fast
+# renderer and the double-precision reference. A grade of a starter copy builds this tests/
+# folder with the copy's common/, so the test is on the targets, not on the folders.
+set(MOTOR_HAVE_REFERENCE FALSE)
+if(EXISTS ${PROJECT_SOURCE_DIR}/common/measure/src/reference.cpp)
+  set(MOTOR_HAVE_REFERENCE TRUE)
+endif()
+if(TARGET motor_fast AND MOTOR_HAVE_REFERENCE)
+  add_subdirectory(bench)
+  add_subdirectory(stress)
+  add_subdirectory(fast)
+  add_subdirectory(gui)  # chapter 08's window under Xvfb (label gui): its B key re-shades
+else()
+  message(STATUS "the suites of the fast and the reference renderer skipped: this tree has neither (a starter copy)")
+endif()
 
 # The OpenGL reference image (tests/gl/README.md): built only where EGL and desktop GL
 # (libglvnd) are found, so the project configures without them.
 find_package(OpenGL COMPONENTS OpenGL EGL)
-if(OpenGL_OpenGL_FOUND AND OpenGL_EGL_FOUND)
+if(OpenGL_OpenGL_FOUND AND OpenGL_EGL_FOUND AND MOTOR_HAVE_REFERENCE)
   add_subdirectory(gl)
 else()
   message(STATUS "gl-reference skipped: EGL or OpenGL not found "

@@ -9,19 +9,26 @@ write); a region marked "helpers" is left empty for the student's own helpers.
 Usage:
   make_starter.py copy --dest DIR (--chapter NN | --from NN)
       DIR gets the project (git's files, no build folders) with chapter NN's regions
-      stripped, or with --from NN those of NN and every later chapter. DIR/.motor-reference
+      stripped, or with --from NN those of NN and every later chapter, and without the
+      files of LEFT_OUT (the fast and the reference renderer, the mistakes tool and their
+      suites), which would show the answers. DIR/.motor-reference
       names this tree: `make grade` in the copy grades each chapter with this tree's code
       for the other chapters (tools/grade.py --reference).
   make_starter.py list
       the regions of each chapter (file, line, lines of code).
+  make_starter.py answers [--chapters 01,04]
+      searches each chapter's starter copy (made in memory) for that chapter's answers: the
+      statements of its solution regions anywhere outside tests/ and the student's regions
+      (answer_search.py); exits 1 when one is found.
   make_starter.py check [--work DIR] [--jobs N] [--chapters 01,04] [--reference-build DIR]
       the starter check (make starter-check): one copy in DIR (default build/starter-check)
       and its build folders, reused; for each chapter in turn: rewrite the copy with that
       chapter stripped (only the files that change, so the previous chapter's solution is
       back), run the copy's own grading against this tree as reference
       (it builds what changed), run the chapter's program (it must fail with one line
-      naming the missing function); the stripped chapter must score below 30 of 100 and
-      every other chapter 100. The other chapters' graded code is then this tree's own, so
+      naming the missing function), and search the copy for the chapter's answers
+      (as `answers`); the stripped chapter must score below 30 of 100, every other chapter
+      100, and no answer may be found. The other chapters' graded code is then this tree's own, so
       they are graded in this tree's build folder (--reference-build, default build/). Last, with every solution back, every chapter must score
       100 again, graded as the tree is (no reference).
 """
@@ -37,11 +44,47 @@ import time
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from project_files import chapters as chapter_numbers, project_files, write_if_changed  # noqa: E402
 from solution_regions import MARKED_TREES, SUFFIXES, MarkerError, is_marked, regions, strip  # noqa: E402
+from answer_search import answers_in  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 REFERENCE_FILE = ".motor-reference"  # read by tools/grade.py
 PASS_MARK = 30  # a stripped chapter must score below this
 FULL_MARK = 100
+# What a starter copy leaves out, and why: each would show a student the answers. The
+# programs then draw with the plain renderer (chapter 08's frame_renderer.hpp), and the
+# CMake files build what is there.
+LEFT_OUT = {
+    "common/fast/": "the fast renderer evaluates every chapter's formulas in its own loops",
+    "common/measure/src/reference.cpp": "the reference renderer: every stage again, in double",
+    "common/measure/include/motor/reference.hpp": "the reference renderer's header",
+    "tools/mistakes.cpp": "draws each classic mistake beside the right answer",
+    "tests/fast/": "the fast renderer's suite",
+    "tests/bench/": "the benchmark of the fast and the reference renderer",
+    "tests/stress/": "the stress suites, held against the reference renderer",
+    "tests/gl/": "the OpenGL agreement test, held against the reference renderer",
+    "tests/gui/": "the window's tests, which expect the fast renderer's re-shading",
+}
+
+
+def left_out(name):
+    """Whether a starter copy leaves the file `name` out (LEFT_OUT)."""
+    return any(name == p or (p.endswith("/") and name.startswith(p)) for p in LEFT_OUT)
+
+
+def starter_texts(source, chapters):
+    """The text files of a starter copy of `source` with `chapters` stripped, {name: text},
+    without writing them; and the reference's, {name: text}."""
+    reference, starter = {}, {}
+    for name in project_files(source):
+        try:
+            text = (source / name).read_text(encoding="utf-8")
+        except (UnicodeDecodeError, OSError):
+            continue
+        reference[name] = text
+        if left_out(name):
+            continue
+        starter[name] = strip(text, chapters, name)[0] if is_marked(name) else text
+    return starter, reference
 
 
 def marked_files(root):
@@ -55,7 +98,15 @@ def copy_project(source, dest, chapters):
     """Writes the project into `dest`, `chapters` stripped. Returns {file: regions stripped}."""
     dest.mkdir(parents=True, exist_ok=True)
     stripped = {}
+    for pattern in LEFT_OUT:  # a copy made before a file was left out loses it now
+        gone = dest / pattern
+        if gone.is_dir():
+            shutil.rmtree(gone)
+        elif gone.exists():
+            gone.unlink()
     for name in project_files(source):
+        if left_out(name):
+            continue
         src = source / name
         data = src.read_bytes()
         if is_marked(name):
@@ -86,9 +137,25 @@ def cmd_copy(args):
     print(f"starter: {dest} with chapter(s) {', '.join(chapters)} stripped ({count} regions):")
     for name, n in sorted(stripped.items()):
         print(f"  {name}: {n}")
+    print("starter: left out, since each would show the answers: " + ", ".join(sorted(LEFT_OUT)))
     print(f"starter: build it with  make -C {dest} test  or  make -C {dest} grade CHAPTER={chapters[0]}")
     print(f"starter: its grade takes every other chapter's code from {ROOT} ({dest / REFERENCE_FILE}; "
           "where that tree is missing, the copy is graded as it is)")
+
+
+def cmd_answers(args):
+    """Searches the starter copy of each chapter for that chapter's answers."""
+    chapters = [c.zfill(2) for c in args.chapters.split(",")] if args.chapters else chapter_numbers(ROOT)
+    found = 0
+    for chapter in chapters:
+        starter, reference = starter_texts(ROOT, [chapter])
+        hits = answers_in(starter, reference, chapter)
+        found += len(hits)
+        print(f"starter answers: chapter {chapter}: {len(hits)} of its statements found in its starter copy"
+              f" ({len(starter)} files searched, {len(LEFT_OUT)} paths left out)")
+        for h in hits:
+            print(f"  {h}")
+    return 1 if found else 0
 
 
 def cmd_list(_args):
@@ -152,10 +219,14 @@ def cmd_check(args):
         failures += [f"stripping chapter {chapter} changes chapter {c}" for c in changed]
         if not one_line:
             failures.append(f"chapter-{chapter} stripped: exit {program.returncode if program else '-'}, stderr {err[:3]}")
+        starter, reference = starter_texts(ROOT, [chapter])
+        answers = answers_in(starter, reference, chapter)
+        failures += [f"chapter {chapter}'s starter copy holds its answer: {a}" for a in answers]
         table.append((chapter, scores, err[0] if err else "", time.monotonic() - step))
         print(f"starter-check: chapter {chapter} stripped: {score}/{scores[chapter][1]}; every other chapter "
               f"{'100' if not changed else 'CHANGED: ' + ' '.join(changed)}; program: "
-              f"{err[0] if err else '(no message)'} [{time.monotonic() - step:.0f} s]")
+              f"{err[0] if err else '(no message)'}; answers elsewhere in the copy: {len(answers)} "
+              f"[{time.monotonic() - step:.0f} s]")
         sys.stdout.flush()
     copy_project(ROOT, tree, [])
     restored, _ = grade(tree, build, all_chapters, jobs, out / "restored", None)
@@ -183,6 +254,8 @@ def main():
     which.add_argument("--chapter")
     which.add_argument("--from", dest="from_")
     sub.add_parser("list", help="list the solution regions")
+    p = sub.add_parser("answers", help="search each chapter's starter copy for that chapter's answers")
+    p.add_argument("--chapters", help="only these, e.g. 01,04")
     p = sub.add_parser("check", help="the starter check")
     p.add_argument("--work", default=str(ROOT / "build" / "starter-check"))
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
@@ -191,7 +264,8 @@ def main():
                    help="this tree's build folder: the chapters graded on this tree's own code are graded there")
     args = parser.parse_args()
     try:
-        return {"copy": cmd_copy, "list": cmd_list, "check": cmd_check}[args.command](args) or 0
+        return {"copy": cmd_copy, "list": cmd_list, "answers": cmd_answers,
+                "check": cmd_check}[args.command](args) or 0
     except MarkerError as e:
         sys.exit(f"make_starter: {e}")
 

@@ -51,13 +51,6 @@ glm::vec3 index_colour(std::size_t triangle) {
     return {channel(0), channel(8), channel(16)};
 }
 
-/// The face's direction as a colour, without light: n·½ + ½ (red +x, green +y, blue +z).
-glm::vec3 normal_colour(const Mesh& mesh, const Triangle& triangle) {
-    const auto p = triangle_positions(mesh, triangle);
-    const glm::vec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
-    const float length = glm::length(n);
-    return length > 0.0f ? n / length * 0.5f + 0.5f : glm::vec3(0.5f);
-}
 // [face_colour]
 
 /// The bunny's depth keys as grey: the nearest covered pixel white, the farthest dark grey,
@@ -234,7 +227,6 @@ int main(int argc, char** argv) {
                                ? EdgeStepping::direct
                                : EdgeStepping::incremental;
         options.subpixel_bits = args.integer("subpixel", 8, -1, max_subpixel_bits);
-        const bool by_normal = args.choice("colors", "index", {"index", "normal"}) == "normal";
         args.finish();
         std::printf("chapter-04: scan conversion of %s at %dx%d, camera 1\n", mesh_name.c_str(), width, height);
 
@@ -247,7 +239,7 @@ int main(int argc, char** argv) {
 
         std::vector<glm::vec3> colour(mesh.triangles.size());
         for (std::size_t t = 0; t < colour.size(); ++t)
-            colour[t] = by_normal ? normal_colour(mesh, mesh.triangles[t]) : index_colour(t);
+            colour[t] = index_colour(t);
 
         // [transform]
         const float aspect = static_cast<float>(width) / static_cast<float>(height);

@@ -8,4 +8,6 @@ if(MOTOR_PYTHON3)
   # The layers of common/ include only downwards, and the course nothing beyond its libraries.
   add_test(NAME tools.layers COMMAND ${MOTOR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_layers.py)
   set_tests_properties(tools.layers PROPERTIES LABELS tools TIMEOUT 60)
+  add_test(NAME tools.answer_search COMMAND ${MOTOR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_answer_search.py)
+  set_tests_properties(tools.answer_search PROPERTIES LABELS tools TIMEOUT 60)
 endif()

@@ -6,13 +6,16 @@ so a header that reaches up does not compile. This test says the same from the s
 the file and line, and also checks what the compiler cannot see from include paths alone:
 that the course includes no library beyond its four (GLM, tinyobjloader, stb, nlohmann-json)
 and the standard library, that no header name is in two layers, and that no file sits in
-common/ outside a layer.
+common/ outside a layer; and that docs/structure.md's table of the layers lists each
+layer's headers as they are.
 """
 import pathlib
 import re
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "tools"))
+from make_starter import left_out  # noqa: E402  (a starter copy's page names what it left out)
 COMMON = ROOT / "common"
 # layer -> the layers it may include from (itself always).
 LAYERS = {
@@ -34,6 +37,30 @@ def layer_files(layer):
 
 def headers_of(layer):
     return {p.name for p in (COMMON / layer / "include" / "motor").glob("*.hpp")}
+
+
+def structure_page_problems(present):
+    """docs/structure.md's table of the layers names each layer's headers, and only those."""
+    page = ROOT / "docs" / "structure.md"
+    rows = {}
+    for line in page.read_text(encoding="utf-8").splitlines():
+        m = re.match(r"^\| `common/(\w+)/` \|", line)
+        if m:
+            rows[m.group(1)] = set(re.findall(r"\\ref (\w+\.hpp)", line.split("|")[4]))
+    problems = []
+    for layer in LAYERS:
+        if layer not in present:
+            continue
+        if layer not in rows:
+            problems.append(f"docs/structure.md: no row for common/{layer}/ in the table of the layers")
+            continue
+        for name in sorted(headers_of(layer) - rows[layer]):
+            problems.append(f"docs/structure.md: the row of common/{layer}/ does not name {name}")
+        for name in sorted(rows[layer] - headers_of(layer)):
+            if left_out(f"common/{layer}/include/motor/{name}") or left_out(f"common/{layer}/"):
+                continue
+            problems.append(f"docs/structure.md: the row of common/{layer}/ names {name}, which is not there")
+    return problems
 
 
 def main():
@@ -71,6 +98,7 @@ def main():
                 elif layer == "course" and (quote == '"' or not COURSE_SYSTEM.match(target)):
                     problems.append(f"{rel}:{number}: the course includes {target}, "
                                     "which is neither the course's nor one of its libraries")
+    problems += structure_page_problems(present)
     for p in problems:
         print(p)
     print(f"layers: {len(problems)} problem(s) in {sum(len(layer_files(l)) for l in present)} files of "

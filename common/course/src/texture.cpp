@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include <glm/geometric.hpp>
+#include <glm/gtx/norm.hpp>
 
 #include "motor/error.hpp"
 
@@ -105,8 +106,7 @@ glm::vec3 nearest_position(const Mesh& mesh, glm::vec3 point) {
     glm::vec3 best = mesh.positions.front();
     float best_d = std::numeric_limits<float>::infinity();
     for (const glm::vec3& p : mesh.positions) {
-        const glm::vec3 d = p - point;
-        const float d2 = glm::dot(d, d);
+        const float d2 = glm::length2(p - point);
         if (d2 < best_d) best_d = d2, best = p;
     }
     return best;
