@@ -30,10 +30,13 @@ else()
 endif()
 
 # The OpenGL reference image (tests/gl/README.md): built only where EGL and desktop GL
-# (libglvnd) are found, so the project configures without them.
+# (libglvnd) are found, so the project configures without them, and where the tree has the
+# reference renderer it is held against.
 find_package(OpenGL COMPONENTS OpenGL EGL)
 if(OpenGL_OpenGL_FOUND AND OpenGL_EGL_FOUND AND MOTOR_HAVE_REFERENCE)
   add_subdirectory(gl)
+elseif(NOT MOTOR_HAVE_REFERENCE)
+  message(STATUS "gl-reference skipped: this tree has no reference renderer (a starter copy)")
 else()
   message(STATUS "gl-reference skipped: EGL or OpenGL not found "
                  "(apt-get install libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri)")
