@@ -153,7 +153,7 @@ TEST(ObjFaceForms, NegativeIndicesCountBackFromTheFaceLine) {
 }
 
 TEST(ObjTriangulation, PentagonIsAFanOfThreeTrianglesOfArea8) {
-    motor::test::points(4);
+    motor::test::points(2);
     const Mesh mesh = load("meshes/pentagon.obj");
     ASSERT_EQ(mesh.positions.size(), 5u);
     ASSERT_EQ(mesh.triangles.size(), 3u);  // n − 2 for n = 5
@@ -271,7 +271,7 @@ TEST(ObjSyntax, AcceptedVariants) {
 }
 
 TEST(ObjTriangulation, LargestPolygonTinyobjloaderCanCount) {
-    motor::test::points(2);
+    motor::test::points(1);
     // A convex 255-gon on the unit circle: 253 fan triangles, area n/2 · sin(2π/n).
     const int n = motor::max_obj_face_corners;
     std::string text, face = "f";

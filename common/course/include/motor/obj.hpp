@@ -1,6 +1,10 @@
 #pragma once
 /// \file obj.hpp
 /// \brief Wavefront OBJ into a Mesh, through tinyobjloader, with every bad input refused.
+///
+/// Three parts, one file each: the validation pass (obj_validate.hpp) checks every line,
+/// tinyobjloader reads the numbers and its arrays become the Mesh (obj_tinyobj.hpp), and
+/// each polygon is cut into triangles (triangulate.hpp).
 
 #include <cstdint>
 #include <filesystem>
@@ -19,7 +23,8 @@ inline constexpr std::uintmax_t max_obj_file_bytes = std::uintmax_t{1} << 30;
 inline constexpr int max_obj_face_corners = 255;
 
 /// Reads an OBJ file: positions, optional normals and uvs, faces of any form
-/// (`v`, `v/vt`, `v//vn`, `v/vt/vn`, negative indices), polygons triangulated as fans,
+/// (`v`, `v/vt`, `v//vn`, `v/vt/vn`, negative indices), polygons cut into triangles wound
+/// like them (a convex polygon as a fan, a concave one into ears: triangulate.hpp),
 /// groups (`g`, `o`) with their `usemtl` names.
 /// Throws motor::Error naming the file, and the line where known, for a missing or
 /// unreadable file, a directory, binary data, a malformed line, an index out of range,
