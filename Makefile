@@ -93,9 +93,10 @@ starter-check: setup
 # run recorded in docs/results/, so it needs no benchmark run: `make report-results` renews it.
 # Fig. 7 is the window's screenshot (out/chapter-08/fig7_window.png, tools/fig7_window.py on a
 # private Xvfb) when the machine can take it (exit 77: it cannot), and otherwise the command
-# line: chapter-08 playing the report's keys, and what it printed.
+# line: chapter-08 playing the report's keys, and what it printed. Every program output a text
+# quotes (that command line too, the bad meshes' errors, the time tables) is captured here, by
+# tools/report_outputs.sh, into $(REPORT_DIR)/include/ (Doxygen's EXAMPLE_PATH): never pasted.
 REPORT_DIR = $(BUILD)/report
-FIG7_COMMAND = chapter-08 --keys 2RB --assets assets --out out/chapter-08/fig7_keys_2RB.png
 
 report: configure
 	@tools/setup.sh --all
@@ -104,8 +105,7 @@ report: configure
 	@echo "report: the classic mistakes"; $(BUILD)/bin/mistakes >/dev/null
 	@echo "report: Fig. 7, the window"; python3 tools/fig7_window.py --program $(BUILD)/bin/chapter-08 \
 	  --out out/chapter-08/fig7_window.png >/dev/null; rc=$$?; test $$rc -eq 0 -o $$rc -eq 77
-	@mkdir -p $(REPORT_DIR)/include
-	@{ echo '$$ build/bin/$(FIG7_COMMAND)'; $(BUILD)/bin/$(FIG7_COMMAND); } > $(REPORT_DIR)/include/fig7_command_line.txt
+	@echo "report: the program outputs the texts quote"; tools/report_outputs.sh $(BUILD) $(REPORT_DIR)/include
 	@tools/report_results.sh docs/results $(REPORT_DIR)/include
 	@{ cat $(REPORT_DIR)/Doxyfile; test ! -f out/chapter-08/fig7_window.png || echo "ENABLED_SECTIONS = fig7_window"; } \
 	  | doxygen - || { cat $(REPORT_DIR)/warnings.log; echo "report: Doxygen failed (warnings above, in $(REPORT_DIR)/warnings.log)"; exit 1; }
