@@ -1,11 +1,12 @@
 // The scene benchmark: run time against error. Renders the benchmark scene of DESIGN.md
 // (and the report's scene) under each variant of the pipeline — the plain renderer's
-// accuracy variants (sub-pixel bits, edge stepping, affine mapping, shading modes, exact or
-// fast sqrt and pow), the reference renderer itself (the pipeline in double precision: the
-// float-against-double row), and the fast renderer (fast_render.hpp) with 1 and 2 threads, each of
-// its skips off in turn, and re-shading after the blue light is toggled — times repeated
-// frames after a warm-up (file loading and preparation excluded), holds every image against
-// the reference renderer's, and prints one CSV row per variant:
+// accuracy variants (sub-pixel bits, edge stepping, affine mapping, shading modes), the
+// reference renderer itself (the pipeline in double precision: the float-against-double row),
+// and the fast renderer (fast_render.hpp) with 1 and 2 threads, each of its skips off in turn,
+// with exact or fast sqrt and pow (FastOptions::math), and re-shading after the blue light
+// is toggled — times repeated frames after a warm-up (file loading and preparation
+// excluded), holds every image against the reference renderer's, and prints one CSV row per
+// variant:
 //   variant,scene,triangles,width,height,threads,median_ms,min_ms,max_abs,rmse,psnr,
 //   pct_diff,coverage_mismatch,ssim,plain_diff
 // plain_diff is, for the fast rows, how many pixels differ from render()'s frame in any bit
@@ -114,6 +115,10 @@ std::vector<Variant> variants() {
     v.push_back(fast("fast-2t-no-specialise", 2, Renderer::fast, false, [](FastOptions& f) { f.specialise = false; }));
     v.push_back(fast("fast-2t-no-skips", 2, Renderer::fast, true, no_skips));
     v.push_back(fast("fast-1t-no-skips", 1, Renderer::fast, false, no_skips));
+    // Fast math (fast_math.hpp): the illumination model with approx_pow() for the highlight,
+    // and with approx_inverse_sqrt() for every normalisation too. Their error is the point.
+    v.push_back(fast("fast-pow", 2, Renderer::fast, false, [](FastOptions& f) { f.math = MathMode::fast_pow; }));
+    v.push_back(fast("fast-pow-normalize", 2, Renderer::fast, false, [](FastOptions& f) { f.math = MathMode::fast; }));
     v.push_back(fast("reshade-2t", 2, Renderer::reshade, true, none));
     v.push_back(fast("reshade-1t", 1, Renderer::reshade, false, none));
     return v;

@@ -1,7 +1,11 @@
 // The fast math of fast_math.hpp against double precision: the error bounds its header
-// states, no NaN or infinity for any finite input, and the zero cases of the exact path.
+// states, no NaN or infinity for any finite input, and the zero cases of the exact path; and
+// whole frames of the fast renderer with FastOptions::math, within those bounds of the exact
+// frame.
 
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <cstdint>
 #include <limits>
 #include <random>
@@ -9,7 +13,11 @@
 #include <gtest/gtest.h>
 
 #include "motor/fast_math.hpp"
+#include "motor/fast_render.hpp"
+#include "motor/render.hpp"
+#include "motor/scene.hpp"
 #include "motor/shading.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -96,6 +104,74 @@ TEST(FastMath, FastShadingStaysFiniteAndCloseOnRandomPoints) {
     // The normalisations' error, raised to the power 89.6, is what costs whole levels.
     EXPECT_GT(worst_all, worst_pow);
     EXPECT_LT(worst_all * 255.0, 128.0);
+}
+
+/// The largest difference of two frames' colour channels, in levels of 255; and whether
+/// their depths agree bit for bit (fast math changes the colours only).
+struct FrameDifference {
+    double levels = 0;
+    bool same_depth = true;
+};
+
+FrameDifference frame_difference(const motor::Framebuffer& a, const motor::Framebuffer& b) {
+    FrameDifference d;
+    for (std::size_t i = 0; i < a.color.size(); ++i) {
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_TRUE(std::isfinite(a.color[i][c]));
+            d.levels = std::max(d.levels, static_cast<double>(std::fabs(a.color[i][c] - b.color[i][c])) * 255.0);
+        }
+        d.same_depth = d.same_depth && std::bit_cast<std::uint32_t>(a.depth[i]) == std::bit_cast<std::uint32_t>(b.depth[i]);
+    }
+    return d;
+}
+
+TEST(FastMath, FastRendererFramesStayWithinTheModelsBounds) {
+    // The benchmark scene (material 2, the white and the blue light) in Phong shading: the
+    // fast renderer with each MathMode against its exact frame, held to the bounds the
+    // random points above hold illumination<FastPowMath>() and illumination<FastMath>() to.
+    // Clamping to [0, 1] only shrinks a difference.
+    const motor::Scene scene = motor::load_scene(motor::test::asset("scenes/bench.json"));
+    const motor::FastScene prepared = motor::prepare_fast(scene);
+    const motor::RenderOptions options = motor::render_options(scene);
+    const auto frame = [&](motor::MathMode math, bool specialise) {
+        motor::Framebuffer target(200, 200);
+        motor::FastOptions fast;
+        fast.math = math;
+        fast.specialise = specialise;
+        motor::render_fast(prepared, 0, options, target, fast);
+        return target;
+    };
+    const motor::Framebuffer exact = frame(motor::MathMode::exact, true);
+    const FrameDifference pow_only = frame_difference(frame(motor::MathMode::fast_pow, true), exact);
+    const FrameDifference all = frame_difference(frame(motor::MathMode::fast, true), exact);
+    EXPECT_TRUE(pow_only.same_depth);
+    EXPECT_TRUE(all.same_depth);
+    EXPECT_GT(pow_only.levels, 0.0);  // the approximation is used at all
+    EXPECT_LT(pow_only.levels, 1.5);
+    EXPECT_GT(all.levels, pow_only.levels);
+    EXPECT_LT(all.levels, 128.0);
+    // The vector loop with approx_pow() leaves no highlight out, so it is the per-pixel
+    // illumination<FastPowMath>() bit for bit.
+    const motor::Framebuffer vector = frame(motor::MathMode::fast_pow, true);
+    const motor::Framebuffer per_pixel = frame(motor::MathMode::fast_pow, false);
+    EXPECT_EQ(0, std::memcmp(vector.color.data(), per_pixel.color.data(), vector.color.size() * sizeof(glm::vec3)));
+}
+
+TEST(FastMath, FlatAndGouraudLightWithTheFastMathToo) {
+    const motor::Scene scene = motor::load_scene(motor::test::asset("scenes/bench.json"));
+    const motor::FastScene prepared = motor::prepare_fast(scene);
+    for (const motor::ShadingMode mode : {motor::ShadingMode::flat, motor::ShadingMode::gouraud}) {
+        motor::RenderOptions options = motor::render_options(scene);
+        options.shading = mode;
+        motor::Framebuffer exact(160, 160), fast_pow(160, 160);
+        motor::render_fast(prepared, 0, options, exact);
+        motor::FastOptions fast;
+        fast.math = motor::MathMode::fast_pow;
+        motor::render_fast(prepared, 0, options, fast_pow, fast);
+        const FrameDifference d = frame_difference(fast_pow, exact);
+        EXPECT_GT(d.levels, 0.0) << "mode " << static_cast<int>(mode);
+        EXPECT_LT(d.levels, 1.5) << "mode " << static_cast<int>(mode);
+    }
 }
 
 }  // namespace

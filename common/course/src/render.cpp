@@ -24,32 +24,6 @@ RenderOptions render_options(const Scene& scene) {
 
 namespace {
 
-// [lit_color]
-/// The illumination model at one point, split by what the albedo (the texel) scales:
-/// colour = specular + albedo · scaled. Eqs. (2)–(5) are linear in the albedo — it
-/// multiplies κ_A and κ_D but not κ_E, so a texture does not tint the highlight — and two
-/// evaluations, with albedo 0 and 1, give both parts. Flat and Gouraud shading light
-/// before they know the pixel's texel; this is what lets them texture afterwards.
-struct LitColor {
-    glm::vec3 specular{0.0f};  ///< the part the albedo does not scale
-    glm::vec3 scaled{0.0f};    ///< the ambient and diffuse part, per unit albedo
-};
-
-LitColor light_point(const ShadingContext& c, const glm::vec3& point, const glm::vec3& n) {
-    // BEGIN SOLUTION chapter-08
-    const glm::vec3 none =
-        phong_model(c.material, glm::vec3(0.0f), point, n, c.ambient_light, c.lights, c.specular);
-    const glm::vec3 white =
-        phong_model(c.material, glm::vec3(1.0f), point, n, c.ambient_light, c.lights, c.specular);
-    return {none, white - none};
-    // END SOLUTION
-}
-
-glm::vec3 lit_with(const LitColor& lit, const glm::vec3& albedo) {
-    return lit.specular + albedo * lit.scaled;
-}
-// [lit_color]
-
 // [object_in_camera]
 /// One object's vertices for one frame, each computed once.
 struct ObjectInCamera {

@@ -18,6 +18,7 @@
 #endif
 
 #include "motor/error.hpp"
+#include "motor/fast_math.hpp"
 #include "motor/normals.hpp"
 #include "motor/projection.hpp"
 #include "motor/raster.hpp"
@@ -40,40 +41,21 @@ namespace motor {
 
 namespace {
 
-// ---- what the plain path computes, reused or written again operation for operation -------
-
-/// render.cpp's LitColor: the illumination model split into the part the albedo scales
-/// and the part it does not (flat and Gouraud shading light before they know the texel).
-struct LitColor {
-    glm::vec3 specular{0.0f};  ///< not scaled by the albedo
-    glm::vec3 scaled{0.0f};    ///< ambient and diffuse, per unit albedo
-};
-
-/// render.cpp's light_point(): two evaluations of the model, with albedo 0 and 1.
-LitColor light_point(const ShadingContext& c, const glm::vec3& point, const glm::vec3& n) {
-    const glm::vec3 none =
-        phong_model(c.material, glm::vec3(0.0f), point, n, c.ambient_light, c.lights, c.specular);
-    const glm::vec3 white =
-        phong_model(c.material, glm::vec3(1.0f), point, n, c.ambient_light, c.lights, c.specular);
-    return {none, white - none};
-}
-
-glm::vec3 lit_with(const LitColor& lit, const glm::vec3& albedo) { return lit.specular + albedo * lit.scaled; }
-
-
-/// glm's mat4 · vec4, written out in glm's order: (m0·x + m1·y) + (m2·z + m3·w).
-inline glm::vec4 times(const glm::mat4& m, float x, float y, float z, float w) {
-    glm::vec4 r;
-    for (int c = 0; c < 4; ++c) r[c] = (m[0][c] * x + m[1][c] * y) + (m[2][c] * z + m[3][c] * w);
-    return r;
-}
-
 /// The camera-space position and clip coordinates of a mesh position, as render.cpp's
-/// object_in_camera() computes them.
+/// object_in_camera() computes them: glm's mat4 · vec4, twice.
 inline glm::vec4 clip_of(const glm::mat4& model_to_camera, const glm::mat4& camera_to_clip, float x, float y,
                          float z) {
-    const glm::vec4 p = times(model_to_camera, x, y, z, 1.0f);
-    return times(camera_to_clip, p.x, p.y, p.z, p.w);
+    return camera_to_clip * (model_to_camera * glm::vec4(x, y, z, 1.0f));
+}
+
+/// light_point() with the square roots and powers of `math`.
+LitColor light_point_with(MathMode math, const ShadingContext& c, const glm::vec3& point, const glm::vec3& n) {
+    switch (math) {
+        case MathMode::fast_pow: return light_point<FastPowMath>(c, point, n);
+        case MathMode::fast: return light_point<FastMath>(c, point, n);
+        case MathMode::exact: break;
+    }
+    return light_point<StandardMath>(c, point, n);
 }
 
 // ---- per frame ----------------------------------------------------------------------------
@@ -86,6 +68,7 @@ struct Vec4 {
 
 /// One object's vertices in one frame, each computed once.
 struct ObjectFrame {
+    MathMode math = MathMode::exact;  ///< the square roots and powers its lighting takes (FastOptions::math)
     glm::mat4 model_to_camera{1.0f};
     glm::mat4 camera_to_clip{1.0f};
     /// What the triangle stage reads of a vertex, in one 16-byte record: the device position
@@ -166,14 +149,11 @@ struct Chunk {
     FastCounts counts;
 };
 
-/// A light as the vectorised Phong loop uses it.
+/// A light as the vectorised Phong loop uses it: the light, and what its skip needs.
 struct LightTerms {
-    glm::vec3 position{0.0f};  ///< camera space
-    glm::vec3 radiance{0.0f};  ///< colour × intensity
-    glm::vec3 kd_rad{0.0f};    ///< κ_D · radiance (what the diffuse term is with albedo 1)
-    glm::vec3 ks_rad{0.0f};    ///< κ_E · radiance
-    glm::vec3 off{0.0f};       ///< +∞ on channels whose ks_rad is 0: left out of the ulp test
-    int has_spec = 0;          ///< the specular term can be non-zero
+    LightInCamera light;    ///< camera-space position, radiance
+    glm::vec3 off{0.0f};    ///< +∞ on channels its highlight cannot reach (κ_E·L = 0): left out of the ulp test
+    int has_spec = 0;       ///< the specular term can be non-zero
     /// Per exponent field e of the smallest colour channel it adds to: cosines below
     /// thr[e] give a specular term below half an ulp of that colour, which changes nothing.
     std::array<float, 256> thr{};
@@ -181,8 +161,8 @@ struct LightTerms {
 
 /// The constants of the vectorised Phong loop for one object.
 struct PhongKernel {
-    glm::vec3 ka{0.0f}, kd{0.0f}, ambient_light{0.0f}, ka_la{0.0f};
-    float shininess = 0.0f;
+    Material material{};
+    glm::vec3 ambient_light{0.0f};  ///< Λ_A
     std::vector<LightTerms> lights;
 };
 
@@ -626,7 +606,7 @@ LitColor flat_face(const ShadingContext& context, const ObjectFrame& of, const F
         const Vec4& p = of.camera[static_cast<std::size_t>(m.positions[static_cast<std::size_t>(t)][k])];
         position[k] = {p.x, p.y, p.z};
     }
-    return light_point(context, (position[0] + position[1] + position[2]) / 3.0f, face_normal(position));
+    return light_point_with(of.math, context, (position[0] + position[1] + position[2]) / 3.0f, face_normal(position));
 }
 
 /// What a drawn triangle says of its corners: which triangle it is and, for Phong shading,
@@ -645,7 +625,7 @@ void set_corners(const FastMesh& m, const ObjectFrame& of, bool phong, int objec
 }
 
 /// A triangle the fixed-point path cannot take (clipped, or with a corner off the grid):
-/// clipped, projected, culled and scan-converted as render() does, its spans kept.
+/// clipped, projected and culled by the course's triangle stage, as render() does, its spans kept.
 void slow_triangle(const TriangleJob& job, int object, int t, Chunk& chunk, EdgeBuffer& edges) {
     const SceneObject& so = job.scene->objects[static_cast<std::size_t>(object)];
     const ObjectFrame& of = (*job.objects)[static_cast<std::size_t>(object)];
@@ -657,50 +637,29 @@ void slow_triangle(const TriangleJob& job, int object, int t, Chunk& chunk, Edge
         clip[k] = clip_of(of.model_to_camera, of.camera_to_clip, p.x, p.y, p.z);
     }
     ++chunk.counts.slow_path;
-    const ClippedPolygon polygon = clip_triangle(clip);
-    if (polygon.count < 3) {
-        ++chunk.stats.clipped_away;
-        return;
+    // The course's triangle stage decides; its fan is then set up as scan_triangle() does,
+    // and each piece's spans are kept for the bands.
+    const RasterOptions& raster = job.options.raster;
+    ScreenPolygon polygon;
+    const TriangleOutcome outcome = clip_project_cull(clip, job.kind, {job.width, job.height}, raster, polygon);
+    if (outcome.cut) ++chunk.stats.clipped_cut;
+    switch (outcome.fate) {
+        case TriangleFate::clipped_away: ++chunk.stats.clipped_away; return;
+        case TriangleFate::degenerate: ++chunk.stats.degenerate; return;
+        case TriangleFate::culled: ++chunk.stats.culled; return;
+        case TriangleFate::drawn: ++chunk.stats.drawn; break;
     }
-    if (was_cut(polygon, clip)) ++chunk.stats.clipped_cut;
-    const Viewport viewport{job.width, job.height};
-    std::array<ScreenVertex, 5> screen;
-    for (int k = 0; k < polygon.count; ++k) screen[k] = to_screen(polygon.corners[k].clip, viewport, job.kind);
-    const int bits = job.options.raster.subpixel_bits;
-    const double area = polygon_double_area(screen, polygon.count, bits);
-    if (area == 0.0 || !std::isfinite(area)) {
-        ++chunk.stats.degenerate;
-        return;
-    }
-    if (job.options.raster.cull == CullMode::back && area > 0.0) {
-        ++chunk.stats.culled;
-        return;
-    }
-    ++chunk.stats.drawn;
     std::int32_t face = -1;
     if (job.options.shading == ShadingMode::flat) {
         ++chunk.stats.vertices_lit;
         face = static_cast<std::int32_t>(chunk.faces.size());
         chunk.faces.push_back({object, t, flat_face(job.contexts[static_cast<std::size_t>(object)], of, fm, t)});
     }
-    for (int f = 1; f + 1 < polygon.count; ++f) {
-        const std::array<ScreenVertex, 3> v{screen[0], screen[f], screen[f + 1]};
-        const std::array<glm::vec3, 3> bary{polygon.corners[0].bary, polygon.corners[f].bary,
-                                            polygon.corners[f + 1].bary};
-        // scan_triangle()'s own checks, in its order.
-        std::array<glm::vec2, 3> p;
-        bool finite = true;
-        for (int k = 0; k < 3; ++k) {
-            if (!std::isfinite(v[k].x) || !std::isfinite(v[k].y) || !std::isfinite(v[k].depth) ||
-                !std::isfinite(v[k].inv_w))
-                finite = false;
-            p[k] = {snap(v[k].x, bits), snap(v[k].y, bits)};
-        }
-        if (!finite) continue;
-        const double a = signed_double_area(p[0], p[1], p[2]);
-        if (a == 0.0 || !std::isfinite(a)) continue;
-        if (job.options.raster.cull == CullMode::back && a > 0.0) continue;
-        build_edge_buffer(p, job.height, EdgeStepping::direct, bits, edges);
+    for_each_fan_triangle(polygon, [&](const std::array<ScreenVertex, 3>& v, const std::array<glm::vec3, 3>& bary) {
+        ScanSetup setup;
+        if (!setup_scan(v, job.height, raster, edges, setup)) return;
+        const std::array<glm::vec2, 3>& p = setup.p;
+        const double a = setup.area;
         DrawnTri d;
         set_corners(fm, of, job.options.shading == ShadingMode::phong, object, t, d);
         const ScreenPlane z = depth_plane(p, {v[0].depth, v[1].depth, v[2].depth}, a);
@@ -723,7 +682,7 @@ void slow_triangle(const TriangleJob& job, int object, int t, Chunk& chunk, Edge
             chunk.spans.push_back(span.x_end);
         }
         add_to_bins(chunk, d, job.band_rows);
-    }
+    });
 }
 
 /// What the cull pass says of a triangle.
@@ -1112,29 +1071,27 @@ float negligible_cosine(double ks_max, double rho, int e) {
     return f;
 }
 
-PhongKernel phong_kernel(const ShadingContext& c) {
+/// The kernel of an object. `skip` false: no specular term is left out (every highlight is
+/// flagged for replay()), for powers other than std::pow, which negligible_cosine() assumes.
+PhongKernel phong_kernel(const ShadingContext& c, bool skip) {
     PhongKernel k;
-    k.ka = c.material.ambient;
-    k.kd = c.material.diffuse;
+    k.material = c.material;
     k.ambient_light = c.ambient_light;
-    k.ka_la = c.material.ambient * glm::vec3(1.0f) * c.ambient_light;
-    k.shininess = c.material.shininess;
     const double rho = c.material.shininess;
     for (const LightInCamera& light : c.lights) {
         LightTerms t;
-        t.position = light.position;
-        t.radiance = light.radiance;
-        t.kd_rad = c.material.diffuse * glm::vec3(1.0f) * light.radiance;
-        t.ks_rad = c.material.specular * light.radiance;
+        t.light = light;
+        // The specular term at cosine 1 (pow(1, ρ) = 1 exactly): its largest value, κ_E·L.
+        const glm::vec3 peak = specular_term<StandardMath>(c.material, light.radiance, 1.0f);
         double ks_max = 0.0;
         for (int ch = 0; ch < 3; ++ch) {
-            t.off[ch] = t.ks_rad[ch] != 0.0f ? 0.0f : std::numeric_limits<float>::infinity();
-            ks_max = std::max(ks_max, std::fabs(double(t.ks_rad[ch])));
-            if (!std::isfinite(t.ks_rad[ch])) ks_max = std::numeric_limits<double>::infinity();
+            t.off[ch] = peak[ch] != 0.0f ? 0.0f : std::numeric_limits<float>::infinity();
+            ks_max = std::max(ks_max, std::fabs(double(peak[ch])));
+            if (!std::isfinite(peak[ch])) ks_max = std::numeric_limits<double>::infinity();
         }
         // The term is exactly zero only when every κ_E·L is zero and cos^ρ stays finite.
         t.has_spec = !(ks_max == 0.0 && rho > 0.0 && rho < 1e6);
-        for (int e = 0; e < 256; ++e) t.thr[static_cast<std::size_t>(e)] = negligible_cosine(ks_max, rho, e);
+        for (int e = 0; e < 256; ++e) t.thr[static_cast<std::size_t>(e)] = skip ? negligible_cosine(ks_max, rho, e) : 0.0f;
         k.lights.push_back(t);
     }
     return k;
@@ -1150,9 +1107,10 @@ inline bool specular_negligible(const LightTerms& L, const glm::vec3& c, float c
 }
 
 /// The vectorised Phong lights [l0, l0 + NL) over `n` pixels of a row in structure of
-/// arrays. Computes what phong_model() computes, operation for operation, except the
-/// specular terms, which it leaves out where they are provably below half an ulp of the
-/// colour; a pixel where one may not be is flagged for replay().
+/// arrays: illumination() (shading.hpp) built from its own terms, on vectors of the row's
+/// pixels — except the specular terms, which it leaves out where they are provably below
+/// half an ulp of the colour; a pixel where one may not be is flagged for replay(), which
+/// adds them.
 template <int NL, bool Blinn, bool Tex, bool First, bool Last>
 MOTOR_VECTOR_CLONES void phong_pass(const PhongKernel& K, int l0, int n, RowScratch& s) {
     const float* __restrict px = s.px.data();
@@ -1175,41 +1133,37 @@ MOTOR_VECTOR_CLONES void phong_pass(const PhongKernel& K, int l0, int n, RowScra
     float* __restrict ndl_ = s.ndl.data();
     float* __restrict cs_ = s.cs.data();
     const std::size_t stride = static_cast<std::size_t>(s.capacity);
+    constexpr SpecularModel model = Blinn ? SpecularModel::blinn_phong : SpecularModel::phong;
     constexpr int NLa = NL > 0 ? NL : 1;
-    float lx_[NLa], ly_[NLa], lz_[NLa], kdr[NLa][3], rad[NLa][3], off[NLa][3];
+    // Locals, not the kernel's members: the vectoriser then keeps them in registers.
+    float position[NLa][3], radiance[NLa][3], off[NLa][3];
     float has_spec[NLa];
     const float* thr[NLa];
     for (int l = 0; l < NL; ++l) {
         const LightTerms& L = K.lights[static_cast<std::size_t>(l0 + l)];
-        lx_[l] = L.position.x, ly_[l] = L.position.y, lz_[l] = L.position.z;
-        for (int c = 0; c < 3; ++c) kdr[l][c] = L.kd_rad[c], rad[l][c] = L.radiance[c], off[l][c] = L.off[c];
+        for (int c = 0; c < 3; ++c)
+            position[l][c] = L.light.position[c], radiance[l][c] = L.light.radiance[c], off[l][c] = L.off[c];
         has_spec[l] = L.has_spec ? 1.0f : 0.0f;
         thr[l] = L.thr.data();
     }
-    const float kar = K.ka.x, kag = K.ka.y, kab = K.ka.z;
-    const float lar = K.ambient_light.x, lag = K.ambient_light.y, lab = K.ambient_light.z;
-    const float kdx = K.kd.x, kdy = K.kd.y, kdz = K.kd.z;
-#pragma omp simd
+    const Material material = K.material;
+    const glm::vec3 ambient_light = K.ambient_light;
+    // `GCC ivdep`, not `omp simd`: no iteration depends on another, and the course's terms
+    // take their vectors by reference, which `omp simd` would keep in memory, a copy a lane.
+#pragma GCC ivdep
     for (int i = 0; i < n; ++i) {
         // Flags are floats 0 or 1, conditions float compares: what GCC vectorises.
+        const glm::vec3 p(px[i], py[i], pz[i]);
+        const glm::vec3 albedo(Tex ? ar[i] : 1.0f, Tex ? ag[i] : 1.0f, Tex ? ab[i] : 1.0f);
         float nx, ny, nz, ox, oy, oz, cr, cg, cb, view, flag;
         if constexpr (First) {
-            nx = snx[i], ny = sny[i], nz = snz[i];
-            const float ln = nx * nx + ny * ny + nz * nz;
-            const bool okn = ln > 0.0f && ln <= FLT_MAX;
-            const float qn = std::sqrt(ln);
-            nx = okn ? nx / qn : 0.0f, ny = okn ? ny / qn : 0.0f, nz = okn ? nz / qn : 0.0f;
-            ox = -px[i], oy = -py[i], oz = -pz[i];
-            const float lo = ox * ox + oy * oy + oz * oz;
-            const bool oko = lo > 0.0f && lo <= FLT_MAX;
-            const float qo = std::sqrt(lo);
-            ox = oko ? ox / qo : 0.0f, oy = oko ? oy / qo : 0.0f, oz = oko ? oz / qo : 0.0f;
-            view = (ox * ox + oy * oy + oz * oz) > 0.0f ? 1.0f : 0.0f;
-            if constexpr (Tex) {
-                cr = kar * ar[i] * lar, cg = kag * ag[i] * lag, cb = kab * ab[i] * lab;
-            } else {
-                cr = K.ka_la.x, cg = K.ka_la.y, cb = K.ka_la.z;
-            }
+            const glm::vec3 unit = safe_normalize(glm::vec3(snx[i], sny[i], snz[i]));  // phong_fragment()'s
+            nx = unit.x, ny = unit.y, nz = unit.z;
+            const glm::vec3 eye = view_direction(p);
+            ox = eye.x, oy = eye.y, oz = eye.z;
+            view = glm::dot(eye, eye) > 0.0f ? 1.0f : 0.0f;
+            const glm::vec3 ambient = ambient_term(material, albedo, ambient_light);
+            cr = ambient.x, cg = ambient.y, cb = ambient.z;
             flag = 0.0f;
         } else {
             nx = snx[i], ny = sny[i], nz = snz[i];
@@ -1217,36 +1171,16 @@ MOTOR_VECTOR_CLONES void phong_pass(const PhongKernel& K, int l0, int n, RowScra
             cr = cr_[i], cg = cg_[i], cb = cb_[i];
             view = view_[i], flag = flag_[i];
         }
+        const glm::vec3 nrm(nx, ny, nz), o(ox, oy, oz);
 #pragma GCC unroll 4
         for (int l = 0; l < NL; ++l) {
-            float lx = lx_[l] - px[i], ly = ly_[l] - py[i], lz = lz_[l] - pz[i];
-            const float ll = lx * lx + ly * ly + lz * lz;
-            const bool okl = ll > 0.0f && ll <= FLT_MAX;
-            const float ql = std::sqrt(ll);
-            lx = okl ? lx / ql : 0.0f, ly = okl ? ly / ql : 0.0f, lz = okl ? lz / ql : 0.0f;
-            const float ndl = nx * lx + ny * ly + nz * lz;
-            const bool lit = ndl > 0.0f;
-            float dr, dg, db;
-            if constexpr (Tex) {
-                dr = kdx * ar[i] * rad[l][0] * ndl, dg = kdy * ag[i] * rad[l][1] * ndl,
-                db = kdz * ab[i] * rad[l][2] * ndl;
-            } else {
-                dr = kdr[l][0] * ndl, dg = kdr[l][1] * ndl, db = kdr[l][2] * ndl;
-            }
-            cr = lit ? cr + dr : cr, cg = lit ? cg + dg : cg, cb = lit ? cb + db : cb;
-            float cosine;
-            if constexpr (Blinn) {
-                float hx = lx + ox, hy = ly + oy, hz = lz + oz;
-                const float lh = hx * hx + hy * hy + hz * hz;
-                const bool okh = lh > 0.0f && lh <= FLT_MAX;
-                const float qh = std::sqrt(lh);
-                hx = okh ? hx / qh : 0.0f, hy = okh ? hy / qh : 0.0f, hz = okh ? hz / qh : 0.0f;
-                cosine = nx * hx + ny * hy + nz * hz;
-            } else {
-                const float twice = 2.0f * ndl;
-                const float rx = twice * nx - lx, ry = twice * ny - ly, rz = twice * nz - lz;
-                cosine = ox * rx + oy * ry + oz * rz;
-            }
+            const glm::vec3 dir = light_direction(glm::vec3(position[l][0], position[l][1], position[l][2]), p);
+            const float n_dot_l = glm::dot(nrm, dir);
+            const bool lit = n_dot_l > 0.0f;
+            const glm::vec3 diffuse =
+                diffuse_term(material, albedo, glm::vec3(radiance[l][0], radiance[l][1], radiance[l][2]), n_dot_l);
+            cr = lit ? cr + diffuse.x : cr, cg = lit ? cg + diffuse.y : cg, cb = lit ? cb + diffuse.z : cb;
+            const float cosine = specular_cosine(model, nrm, dir, o, n_dot_l);
             const float mr = cr + off[l][0], mg = cg + off[l][1], mb = cb + off[l][2];
             float m = mg < mr ? mg : mr;
             m = mb < m ? mb : m;
@@ -1256,45 +1190,42 @@ MOTOR_VECTOR_CLONES void phong_pass(const PhongKernel& K, int l0, int n, RowScra
             const float matters = cosine >= thr[l][e] ? 1.0f : 0.0f;
             const float highlight = (lit ? 1.0f : 0.0f) * view * (cosine > 0.0f ? 1.0f : 0.0f) * has_spec[l];
             flag = std::max(flag, matters * highlight);
-            ndl_[static_cast<std::size_t>(l0 + l) * stride + static_cast<std::size_t>(i)] = ndl;
+            ndl_[static_cast<std::size_t>(l0 + l) * stride + static_cast<std::size_t>(i)] = n_dot_l;
             cs_[static_cast<std::size_t>(l0 + l) * stride + static_cast<std::size_t>(i)] = cosine;
         }
         if constexpr (!Last) {
             snx[i] = nx, sny[i] = ny, snz[i] = nz;
             sox[i] = ox, soy[i] = oy, soz[i] = oz;
-            view_[i] = view;
         } else {
-            view_[i] = view;
-        }
-        if constexpr (Last) {
             // The colour as glm::clamp(c, 0, 1) leaves it: min(max(c, 0), 1), in glm's
             // order of operands (a NaN stays a NaN).
             cr = cr < 0.0f ? 0.0f : cr, cg = cg < 0.0f ? 0.0f : cg, cb = cb < 0.0f ? 0.0f : cb;
             cr = 1.0f < cr ? 1.0f : cr, cg = 1.0f < cg ? 1.0f : cg, cb = 1.0f < cb ? 1.0f : cb;
         }
+        view_[i] = view;
         cr_[i] = cr, cg_[i] = cg, cb_[i] = cb;
         flag_[i] = flag;
     }
 }
 
-/// phong_model()'s sum for a flagged pixel, again from its stored dot products, with every
-/// specular term that can matter computed by powf() as phong_model() does.
+/// illumination()'s sum for a flagged pixel, again from its stored dot products and from
+/// its own terms, with every specular term that can matter computed with Math's power.
+template <class Math>
 glm::vec3 replay(const PhongKernel& K, const RowScratch& s, int i, bool textured, long long& powf_calls) {
-    const glm::vec3 albedo = textured ? glm::vec3(s.ar[static_cast<std::size_t>(i)], s.ag[static_cast<std::size_t>(i)],
-                                                  s.ab[static_cast<std::size_t>(i)])
-                                      : glm::vec3(1.0f);
-    glm::vec3 color = textured ? K.ka * albedo * K.ambient_light : K.ka_la;
-    const bool view = s.view[static_cast<std::size_t>(i)] > 0.0f;
+    const auto at = static_cast<std::size_t>(i);
+    const glm::vec3 albedo = textured ? glm::vec3(s.ar[at], s.ag[at], s.ab[at]) : glm::vec3(1.0f);
+    glm::vec3 color = ambient_term(K.material, albedo, K.ambient_light);
+    const bool view = s.view[at] > 0.0f;
     const std::size_t stride = static_cast<std::size_t>(s.capacity);
     for (std::size_t l = 0; l < K.lights.size(); ++l) {
         const LightTerms& L = K.lights[l];
-        const float ndl = s.ndl[l * stride + static_cast<std::size_t>(i)];
-        if (!(ndl > 0.0f)) continue;
-        color += textured ? K.kd * albedo * L.radiance * ndl : L.kd_rad * ndl;
+        const float n_dot_l = s.ndl[l * stride + at];
+        if (!(n_dot_l > 0.0f)) continue;
+        color += diffuse_term(K.material, albedo, L.light.radiance, n_dot_l);
         if (!view || !L.has_spec) continue;
-        const float cosine = s.cs[l * stride + static_cast<std::size_t>(i)];
+        const float cosine = s.cs[l * stride + at];
         if (cosine > 0.0f && !specular_negligible(L, color, cosine)) {
-            color += L.ks_rad * std::pow(cosine, K.shininess);
+            color += specular_term<Math>(K.material, L.light.radiance, cosine);
             ++powf_calls;
         }
     }
@@ -1322,6 +1253,7 @@ struct ShadeJob {
     Sampler sampler;
     bool specialise;
     bool perspective;
+    MathMode math;  ///< the square roots and powers of the illumination model
 };
 
 /// Phong shading's inputs at `count` consecutive pixels of one run (one triangle), from
@@ -1360,7 +1292,7 @@ MOTOR_VECTOR_CLONES void interpolate_run(const float* __restrict P, const float*
 /// writes their clamped colours into `out` (the row of the target). The pixels of one run
 /// (the same triangle, side by side) share its corners; their weights are the ones the scan
 /// stored.
-template <ShadingMode Mode, bool Vector>
+template <ShadingMode Mode, bool Vector, class Math>
 void shade_list_as(const ShadeJob& job, const ShadeObject& so, int band, int y, int n, const std::int32_t* xs,
                    const std::int32_t* ids, RowScratch& s, glm::vec3* out, long long& powf_calls) {
     const FastFrameData& F = *job.frame;
@@ -1425,9 +1357,9 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int band, int y, 
                                     (N[1] * bary.x + N[4] * bary.y) + N[7] * bary.z,
                                     (N[2] * bary.x + N[5] * bary.y) + N[8] * bary.z);
                 if constexpr (!Vector) {
-                    out[xs[i]] = glm::clamp(phong_model(so.context.material, albedo, p, safe_normalize(nrm),
-                                                        so.context.ambient_light, so.context.lights,
-                                                        so.context.specular),
+                    out[xs[i]] = glm::clamp(illumination<Math>(so.context.material, albedo, p, safe_normalize(nrm),
+                                                               so.context.ambient_light, so.context.lights,
+                                                               so.context.specular),
                                             0.0f, 1.0f);
                 } else {
                     const auto j = static_cast<std::size_t>(i);
@@ -1446,7 +1378,7 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int band, int y, 
         // The last pass left the colours clamped; a flagged pixel's is made again.
         for (int i = 0; i < n; ++i) {
             const auto j = static_cast<std::size_t>(i);
-            out[xs[i]] = s.flag[j] > 0.0f ? glm::clamp(replay(K, s, i, textured_object, powf_calls), 0.0f, 1.0f)
+            out[xs[i]] = s.flag[j] > 0.0f ? glm::clamp(replay<Math>(K, s, i, textured_object, powf_calls), 0.0f, 1.0f)
                                           : glm::vec3(s.cr[j], s.cg[j], s.cb[j]);
         }
     }
@@ -1454,15 +1386,34 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int band, int y, 
 
 void shade_list(const ShadeJob& job, const ShadeObject& so, int band, int y, int n, const std::int32_t* xs,
                 const std::int32_t* ids, RowScratch& s, glm::vec3* out, long long& powf_calls) {
+    // Flat and Gouraud light before the pixels (with the frame's Math there). The vector
+    // loop takes exact square roots only; with fast ones Phong is illumination<FastMath>()
+    // per pixel.
     switch (job.mode) {
         case ShadingMode::flat:
-            return shade_list_as<ShadingMode::flat, false>(job, so, band, y, n, xs, ids, s, out, powf_calls);
+            return shade_list_as<ShadingMode::flat, false, StandardMath>(job, so, band, y, n, xs, ids, s, out,
+                                                                         powf_calls);
         case ShadingMode::gouraud:
-            return shade_list_as<ShadingMode::gouraud, false>(job, so, band, y, n, xs, ids, s, out, powf_calls);
+            return shade_list_as<ShadingMode::gouraud, false, StandardMath>(job, so, band, y, n, xs, ids, s, out,
+                                                                            powf_calls);
         case ShadingMode::phong:
-            if (job.specialise)
-                return shade_list_as<ShadingMode::phong, true>(job, so, band, y, n, xs, ids, s, out, powf_calls);
-            return shade_list_as<ShadingMode::phong, false>(job, so, band, y, n, xs, ids, s, out, powf_calls);
+            switch (job.math) {
+                case MathMode::exact:
+                    if (job.specialise)
+                        return shade_list_as<ShadingMode::phong, true, StandardMath>(job, so, band, y, n, xs, ids, s,
+                                                                                     out, powf_calls);
+                    return shade_list_as<ShadingMode::phong, false, StandardMath>(job, so, band, y, n, xs, ids, s,
+                                                                                  out, powf_calls);
+                case MathMode::fast_pow:
+                    if (job.specialise)
+                        return shade_list_as<ShadingMode::phong, true, FastPowMath>(job, so, band, y, n, xs, ids, s,
+                                                                                    out, powf_calls);
+                    return shade_list_as<ShadingMode::phong, false, FastPowMath>(job, so, band, y, n, xs, ids, s,
+                                                                                 out, powf_calls);
+                case MathMode::fast:
+                    return shade_list_as<ShadingMode::phong, false, FastMath>(job, so, band, y, n, xs, ids, s, out,
+                                                                              powf_calls);
+            }
     }
 }
 
@@ -1551,7 +1502,7 @@ bool fast_path_supports(const RenderOptions& options) {
 
 /// The shading contexts of a frame: material, lights in camera space, texture.
 std::vector<ShadeObject> shade_objects(const Scene& scene, const FastScene& fast, const FastFrameData& F,
-                                       const glm::mat4& world_to_camera) {
+                                       const glm::mat4& world_to_camera, MathMode math) {
     const std::vector<LightInCamera> lights = lights_in_camera(scene.lighting, world_to_camera);
     std::vector<ShadeObject> objects(scene.objects.size());
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
@@ -1564,7 +1515,7 @@ std::vector<ShadeObject> shade_objects(const Scene& scene, const FastScene& fast
                                     F.options.specular};
         so.texture = F.options.textures && material.texture && fast.meshes[o].any_textured ? &*material.texture
                                                                                            : nullptr;
-        so.kernel = phong_kernel(so.context);
+        so.kernel = phong_kernel(so.context, math == MathMode::exact);
     }
     return objects;
 }
@@ -1585,7 +1536,7 @@ void light_vertices(const FastScene& fast, const std::vector<ShadeObject>& objec
             const ShadingVertex& sv = object.vertices[static_cast<std::size_t>(v)];
             const Vec4& p = of.camera[static_cast<std::size_t>(mesh.position_index[static_cast<std::size_t>(sv.position)])];
             const Vec4& n = of.normal[static_cast<std::size_t>(mesh.normal_index[static_cast<std::size_t>(sv.normal)])];
-            of.lit[static_cast<std::size_t>(v)] = light_point(context, {p.x, p.y, p.z}, {n.x, n.y, n.z});
+            of.lit[static_cast<std::size_t>(v)] = light_point_with(of.math, context, {p.x, p.y, p.z}, {n.x, n.y, n.z});
         }
     }
 }
@@ -1871,6 +1822,7 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
         const SceneObject& object = scene.objects[o];
         const FastMesh& m = prepared.meshes[o];
         ObjectFrame& of = F.objects[o];
+        of.math = fast.math;
         of.model_to_camera = cam.world_to_camera * model_matrix(object.rotation, object.translation, object.turn_y);
         of.camera_to_clip = camera_to_clip;
         const glm::mat3 normal_to_camera = normal_matrix(of.model_to_camera);  // throws when singular
@@ -1918,7 +1870,7 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
                        det != 0.0f;
         of.back_is_positive = (m.outward > 0) == (det > 0.0f);
     }
-    std::vector<ShadeObject> objects = shade_objects(scene, prepared, F, cam.world_to_camera);
+    std::vector<ShadeObject> objects = shade_objects(scene, prepared, F, cam.world_to_camera, fast.math);
     if (options.shading == ShadingMode::gouraud) light_vertices(prepared, objects, F.objects, threads, stats.vertices_lit);
     stats.times.vertex_ms = stage.ms();
 
@@ -1956,7 +1908,8 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
 
     F.counts.triangle_ms = stage.ms();
     // Bands: scan-convert, then shade each visible pixel once.
-    const ShadeJob shade_job{&F, options.shading, options.specular, options.sampler, fast.specialise, F.perspective};
+    const ShadeJob shade_job{&F, options.shading, options.specular, options.sampler, fast.specialise, F.perspective,
+                             fast.math};
     const bool forward = !fast.visibility_buffer;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
     for (int band = 0; band < F.bands; ++band) {
@@ -2028,7 +1981,8 @@ RenderStats reshade(const FastScene& prepared, FastFrame& frame, Framebuffer& ta
     }
     F.counts.powf_calls = 0;
     const SceneCamera& cam = scene.cameras[static_cast<std::size_t>(F.camera)];
-    std::vector<ShadeObject> objects = shade_objects(scene, prepared, F, cam.world_to_camera);
+    for (ObjectFrame& of : F.objects) of.math = fast.math;  // this call's, as a full frame with `fast` would
+    std::vector<ShadeObject> objects = shade_objects(scene, prepared, F, cam.world_to_camera, fast.math);
     if (F.options.shading == ShadingMode::gouraud) light_vertices(prepared, objects, F.objects, threads, stats.vertices_lit);
     if (F.options.shading == ShadingMode::flat) {
         const int chunks = static_cast<int>(F.chunks.size());
@@ -2045,7 +1999,8 @@ RenderStats reshade(const FastScene& prepared, FastFrame& frame, Framebuffer& ta
     }
     stats.times.vertex_ms = total.ms();
     const Stopwatch shading;
-    const ShadeJob job{&F, F.options.shading, F.options.specular, F.options.sampler, fast.specialise, F.perspective};
+    const ShadeJob job{&F, F.options.shading, F.options.specular, F.options.sampler, fast.specialise, F.perspective,
+                       fast.math};
     shade_bands(F, job, objects, scene.background, target, threads, stats);
     stats.times.raster_ms = shading.ms();
     stats.times.total_ms = total.ms();

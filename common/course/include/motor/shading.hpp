@@ -83,8 +83,11 @@ std::vector<LightInCamera> lights_in_camera(const Lighting& lighting, const glm:
 /// glm::normalize would return NaN.
 inline glm::vec3 safe_normalize(const glm::vec3& v) {
     const float length_squared = glm::dot(v, v);
-    if (!(length_squared > 0.0f) || !std::isfinite(length_squared)) return glm::vec3(0.0f);
-    return v / std::sqrt(length_squared);
+    const bool has_length = length_squared > 0.0f && std::isfinite(length_squared);
+    // Selects, not a branch, so that a vector loop can inline it (the quotients are
+    // discarded where there is no length).
+    const float length = std::sqrt(length_squared);
+    return {has_length ? v.x / length : 0.0f, has_length ? v.y / length : 0.0f, has_length ? v.z / length : 0.0f};
 }
 
 /// The square roots and powers the illumination model takes: std::sqrt (through
@@ -98,6 +101,63 @@ struct StandardMath {
     static float pow(float x, float p) { return std::pow(x, p); }
 };
 
+// [phong_model]
+/// Eq. (2), the ambient term: κ_A·albedo·Λ_A.
+inline glm::vec3 ambient_term(const Material& m, const glm::vec3& albedo, const glm::vec3& ambient_light) {
+    // BEGIN SOLUTION chapter-06
+    return m.ambient * albedo * ambient_light;
+    // END SOLUTION
+}
+
+/// o, the unit vector from a camera-space point towards the eye (at the origin); (0,0,0)
+/// when the eye is at the point.
+template <class Math = StandardMath>
+inline glm::vec3 view_direction(const glm::vec3& point) {
+    // BEGIN SOLUTION chapter-06
+    return Math::normalize(-point);
+    // END SOLUTION
+}
+
+/// l, the unit vector from a camera-space point towards a light; (0,0,0) when the light is
+/// at the point.
+template <class Math = StandardMath>
+inline glm::vec3 light_direction(const glm::vec3& light_position, const glm::vec3& point) {
+    // BEGIN SOLUTION chapter-06
+    return Math::normalize(light_position - point);
+    // END SOLUTION
+}
+
+/// Eq. (3), the diffuse term of one light of radiance L: κ_D·albedo·L·(n·l), for n·l > 0.
+inline glm::vec3 diffuse_term(const Material& m, const glm::vec3& albedo, const glm::vec3& radiance,
+                              float n_dot_l) {
+    // BEGIN SOLUTION chapter-06
+    return m.diffuse * albedo * radiance * n_dot_l;
+    // END SOLUTION
+}
+
+/// The cosine the highlight raises to ρ: o·r with r = 2(n·l)n − l, l mirrored about n
+/// (Phong), or n·h with h = normalize(l + o), the half vector (Blinn-Phong).
+template <class Math = StandardMath>
+inline float specular_cosine(SpecularModel model, const glm::vec3& n, const glm::vec3& l, const glm::vec3& o,
+                             float n_dot_l) {
+    // BEGIN SOLUTION chapter-06
+    if (model == SpecularModel::phong) {
+        const glm::vec3 r = 2.0f * n_dot_l * n - l;  // l mirrored about n
+        return glm::dot(o, r);
+    }
+    return glm::dot(n, Math::normalize(l + o));  // Blinn's half vector
+    // END SOLUTION
+}
+
+/// Eqs. (4)–(5), the specular term of one light of radiance L: κ_E·L·cosine^ρ, for a
+/// cosine > 0 (the albedo does not tint a highlight).
+template <class Math = StandardMath>
+inline glm::vec3 specular_term(const Material& m, const glm::vec3& radiance, float cosine) {
+    // BEGIN SOLUTION chapter-06
+    return m.specular * radiance * Math::pow(cosine, m.shininess);
+    // END SOLUTION
+}
+
 /// Eqs. (2)–(5) at a camera-space point (the eye is at the origin, o = normalize(−point)); n must be unit;
 /// `albedo` multiplies the ambient and diffuse coefficients (a texel, or (1,1,1)).
 /// colour = ka·albedo·Λ_A + Σ_lights [ kd·albedo·L·max(n·l,0) + ks·L·max(o·r,0)^ρ ],  r = 2(n·l)n − l
@@ -106,28 +166,21 @@ struct StandardMath {
 /// A light at the point itself (l of zero length) adds nothing; an eye at the point (o of
 /// zero length) sees no highlight; a zero n gets the ambient term only. None gives NaN.
 /// `Math` gives the square roots and powers (StandardMath: std::sqrt and std::pow).
-// [phong_model]
 template <class Math = StandardMath>
 glm::vec3 illumination(const Material& m, const glm::vec3& albedo, const glm::vec3& point, const glm::vec3& n,
                        const glm::vec3& ambient_light, std::span<const LightInCamera> lights, SpecularModel model) {
     // BEGIN SOLUTION chapter-06
-    glm::vec3 color = m.ambient * albedo * ambient_light;            // eq. (2)
-    const glm::vec3 o = Math::normalize(-point);                     // towards the eye
-    const bool has_view_direction = glm::dot(o, o) > 0.0f;          // false: eye at the point
+    glm::vec3 color = ambient_term(m, albedo, ambient_light);
+    const glm::vec3 o = view_direction<Math>(point);
+    const bool has_view_direction = glm::dot(o, o) > 0.0f;  // false: eye at the point
     for (const LightInCamera& light : lights) {
-        const glm::vec3 l = Math::normalize(light.position - point);  // towards the light
+        const glm::vec3 l = light_direction<Math>(light.position, point);
         const float n_dot_l = glm::dot(n, l);
         if (!(n_dot_l > 0.0f)) continue;  // lit from behind or grazing: neither term
-        color += m.diffuse * albedo * light.radiance * n_dot_l;      // eq. (3)
+        color += diffuse_term(m, albedo, light.radiance, n_dot_l);
         if (!has_view_direction) continue;
-        float cosine;
-        if (model == SpecularModel::phong) {
-            const glm::vec3 r = 2.0f * n_dot_l * n - l;              // l mirrored about n
-            cosine = glm::dot(o, r);
-        } else {
-            cosine = glm::dot(n, Math::normalize(l + o));            // Blinn's half vector
-        }
-        if (cosine > 0.0f) color += m.specular * light.radiance * Math::pow(cosine, m.shininess);  // (4)–(5)
+        const float cosine = specular_cosine<Math>(model, n, l, o, n_dot_l);
+        if (cosine > 0.0f) color += specular_term<Math>(m, light.radiance, cosine);
     }
     return color;
     // END SOLUTION

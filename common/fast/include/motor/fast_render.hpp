@@ -38,6 +38,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "motor/fast_math.hpp"
 #include "motor/framebuffer.hpp"
 #include "motor/render.hpp"
 #include "motor/scene.hpp"
@@ -61,6 +62,13 @@ struct FastOptions {
     bool visibility_buffer = true;  ///< shade each visible pixel once; false: every fragment that passes the depth test
     bool specialise = true;         ///< compile-time specialised, vectorised shading; false: phong_model() per pixel
     int band_rows = 0;              ///< rows per band; 0 = chosen from the image size and thread count
+    /// The square roots and powers of the illumination model. Anything but exact draws a
+    /// different image from render()'s: illumination() (shading.hpp) with FastPowMath or
+    /// FastMath (fast_math.hpp), everywhere the model is evaluated. Phong shading with
+    /// fast_pow keeps the vector loop (its normalisations are exact) but adds every
+    /// highlight with approx_pow(), none left out; with fast it is illumination<FastMath>()
+    /// per pixel.
+    MathMode math = MathMode::exact;
 };
 
 /// One mesh of a scene laid out for the fast loops (structure of arrays), with what the
