@@ -92,7 +92,7 @@ TEST(Depth, OverlapDoesNotDependOnDrawOrder) {
 // The depth key interpolated at each pixel centre equals the plane through the three
 // (snapped) corners and their keys, evaluated in double there, to 1e-6 relative.
 TEST(Depth, InterpolatedKeyIsThePlaneAtPixelCentres) {
-    test::points(5);
+    test::points(4);
     const int w = 200, h = 200;
     std::mt19937 rng(64);
     double worst = 0;
@@ -154,7 +154,7 @@ std::pair<double, double> screen_conditioning(const std::array<glm::vec4, 3>& cl
 // checked instead against the same formula in double on the float corners the scan
 // converter was given (affine weights for all uncut triangles, the interpolation alone).
 TEST(Depth, PerspectiveCorrectWeightsMatchDoublePrecision) {
-    test::points(5);
+    test::points(4);
     const int w = 160, h = 160;
     const Viewport viewport{w, h};
     std::mt19937 rng(77);

@@ -30,7 +30,7 @@ EdgeBuffer buffer_of(const std::vector<glm::vec2>& polygon, int height, EdgeStep
 //   right L→R, slope −8/4:  x = 10.25 − 2·(y + ½ − 5.5), rows 5..8 → 10.25 8.25 6.25 4.25
 // and the pixels ceil(x − ½) of each.
 TEST(EdgeBuffer, KnownTriangleMatchesHandComputedRows) {
-    test::points(6);
+    test::points(5);
     const std::vector<glm::vec2> ccw{{6.25f, 1.5f}, {2.25f, 9.5f}, {10.25f, 5.5f}};
     const std::vector<float> left{6.25f, 5.75f, 5.25f, 4.75f, 4.25f, 3.75f, 3.25f, 2.75f};
     const std::vector<float> right{6.25f, 7.25f, 8.25f, 9.25f, 10.25f, 8.25f, 6.25f, 4.25f};

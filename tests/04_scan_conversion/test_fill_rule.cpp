@@ -276,7 +276,7 @@ TEST(FillRule, ReportTruncatingBufferDoubleHitsTheSharedEdge) {
 // About a third have corners on the half-pixel grid, so centres land exactly on edges and
 // corners; a third are slivers; 100 are large, on a 400×400 device.
 TEST(FillRule, RandomTrianglesMatchExactOracle) {
-    test::points(8);
+    test::points(6);
     std::mt19937 rng(2022);
     int ties = 0, compared = 0, differing = 0, empty = 0;
     for (int i = 0; i < 1600; ++i) {

@@ -150,4 +150,26 @@ void build_edge_buffer(std::span<const glm::vec2> input, int height, EdgeSteppin
     // [edge_buffer]
 }
 
+TriangleOutcome clip_project_cull(const std::array<glm::vec4, 3>& clip, ProjectionKind kind,
+                                  const Viewport& viewport, const RasterOptions& options,
+                                  ScreenPolygon& out) {
+    out.count = 0;
+    // [triangle_stage]
+    const ClippedPolygon polygon = clip_triangle(clip);  // chapter 03: the near and far planes
+    if (polygon.count < 3) return {TriangleFate::clipped_away, false};
+    const bool cut = was_cut(polygon, clip);
+    for (int k = 0; k < polygon.count; ++k) {
+        out.vertex[k] = to_screen(polygon.corners[k].clip, viewport, kind);
+        out.bary[k] = polygon.corners[k].bary;
+    }
+    // The area the scan converter will see (after snapping): its sign is the facing.
+    const double area = polygon_double_area(out.vertex, polygon.count, options.subpixel_bits);
+    if (area == 0.0 || !std::isfinite(area)) return {TriangleFate::degenerate, cut};
+    if (options.cull == CullMode::back && area > 0.0)  // clockwise on the screen: its back
+        return {TriangleFate::culled, cut};
+    out.count = polygon.count;
+    return {TriangleFate::drawn, cut};
+    // [triangle_stage]
+}
+
 }  // namespace motor

@@ -64,7 +64,8 @@ ObjectInCamera object_in_camera(const SceneObject& object, const glm::mat4& worl
 // [object_in_camera]
 
 
-/// Draws one object; per triangle: clip, project, cull, scan; per pixel: depth test, shade.
+/// Draws one object; per triangle: the triangle stage (clip, project, cull), counted, then
+/// what its pixels share, then scan; per pixel: depth test, shade.
 void draw_object(const SceneObject& object, const ObjectInCamera& o, const ShadingContext& context,
                  const Texture* texture, ProjectionKind kind, const RenderOptions& options,
                  Framebuffer& target, RenderStats& stats) {
@@ -80,26 +81,16 @@ void draw_object(const SceneObject& object, const ObjectInCamera& o, const Shadi
                                             o.clip[c[2].position]};
 
         // [triangle_stages]
-        const ClippedPolygon polygon = clip_triangle(clip);
-        if (polygon.count < 3) {
-            ++stats.clipped_away;
-            continue;
+        ScreenPolygon polygon;
+        const TriangleOutcome outcome =
+            clip_project_cull(clip, kind, viewport, options.raster, polygon);
+        if (outcome.cut) ++stats.clipped_cut;
+        switch (outcome.fate) {
+            case TriangleFate::clipped_away: ++stats.clipped_away; continue;
+            case TriangleFate::degenerate: ++stats.degenerate; continue;
+            case TriangleFate::culled: ++stats.culled; continue;
+            case TriangleFate::drawn: ++stats.drawn; break;
         }
-        if (was_cut(polygon, clip)) ++stats.clipped_cut;
-        std::array<ScreenVertex, 5> screen;
-        for (int k = 0; k < polygon.count; ++k)
-            screen[k] = to_screen(polygon.corners[k].clip, viewport, kind);
-        const double area =
-            polygon_double_area(screen, polygon.count, options.raster.subpixel_bits);
-        if (area == 0.0 || !std::isfinite(area)) {
-            ++stats.degenerate;
-            continue;
-        }
-        if (options.raster.cull == CullMode::back && area > 0.0) {  // clockwise on screen: its back
-            ++stats.culled;
-            continue;
-        }
-        ++stats.drawn;
         // [triangle_stages]
 
         // What the pixels of this triangle share, gathered once.
@@ -156,11 +147,7 @@ void draw_object(const SceneObject& object, const ObjectInCamera& o, const Shadi
         };
         // [pixel_stage]
 
-        for (int k = 1; k + 1 < polygon.count; ++k)
-            scan_triangle(
-                {screen[0], screen[k], screen[k + 1]},
-                {polygon.corners[0].bary, polygon.corners[k].bary, polygon.corners[k + 1].bary},
-                viewport, options.raster, edges, shade);
+        scan_polygon(polygon, viewport, options.raster, edges, shade);
     }
     // END SOLUTION
 }

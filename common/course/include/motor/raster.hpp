@@ -1,7 +1,9 @@
 #pragma once
 /// \file raster.hpp
 /// \brief Scan conversion (report section 4): the edge buffer, spans, and the per-pixel
-/// interpolation of depth and barycentric weights.
+/// interpolation of depth and barycentric weights; and the triangle stage that takes one
+/// clip-space triangle through clipping, projection, culling and scan conversion, saying
+/// what became of it.
 ///
 /// Conventions, exact so that triangles sharing an edge never leave a gap or hit a pixel
 /// twice: pixel (i, j) is sampled at its centre (i+½, j+½); a triangle covers rows
@@ -163,6 +165,35 @@ inline ScreenPlane screen_plane(double a0, double a1, double a2, glm::dvec2 e1, 
     return {a0, (d1 * e2.y - d2 * e1.y) * inv_area, (d2 * e1.x - d1 * e2.x) * inv_area};
 }
 
+/// A triangle on the device made ready for its spans: its corners on the sub-pixel grid
+/// and twice its signed area there (negative when counter-clockwise on the screen).
+struct ScanSetup {
+    std::array<glm::vec2, 3> p;  ///< the corners, snapped
+    double area = 0;             ///< signed_double_area(p[0], p[1], p[2])
+};
+
+/// The first step of scan_triangle: snaps the corners, finds the area, and builds the edge
+/// buffer into `edges`. False, with `edges` untouched, when the triangle produces nothing:
+/// a coordinate that is not finite, zero area, or (when culling) a back face.
+inline bool setup_scan(const std::array<ScreenVertex, 3>& v, int height, const RasterOptions& options,
+                       EdgeBuffer& edges, ScanSetup& out) {
+    // [scan_setup]
+    std::array<glm::vec2, 3>& p = out.p;
+    for (int k = 0; k < 3; ++k) {
+        if (!std::isfinite(v[k].x) || !std::isfinite(v[k].y) || !std::isfinite(v[k].depth) ||
+            !std::isfinite(v[k].inv_w))
+            return false;
+        p[k] = {snap(v[k].x, options.subpixel_bits), snap(v[k].y, options.subpixel_bits)};
+    }
+    out.area = signed_double_area(p[0], p[1], p[2]);
+    if (out.area == 0.0 || !std::isfinite(out.area)) return false;
+    if (options.cull == CullMode::back && out.area > 0.0) return false;  // clockwise on the screen
+
+    build_edge_buffer(p, height, options.stepping, options.subpixel_bits, edges);
+    return true;
+    // [scan_setup]
+}
+
 /// Scan-converts one device-space triangle and calls `shade(const Fragment&)` for every
 /// pixel centre it covers, in rows top to bottom and left to right.
 /// `corner_bary[k]` are vertex k's weights on the original (unclipped) triangle, so the
@@ -170,23 +201,13 @@ inline ScreenPlane screen_plane(double a0, double a1, double a2, glm::dvec2 e1, 
 /// Zero-area and (when culling) back-facing triangles produce nothing; so does a triangle
 /// with a non-finite coordinate. `edges` is scratch memory, reused between calls.
 template <class Shade>
-void scan_triangle(std::array<ScreenVertex, 3> v, const std::array<glm::vec3, 3>& corner_bary,
+void scan_triangle(const std::array<ScreenVertex, 3>& v, const std::array<glm::vec3, 3>& corner_bary,
                    const Viewport& viewport, const RasterOptions& options, EdgeBuffer& edges,
                    Shade&& shade) {
-    // [scan_setup]
-    std::array<glm::vec2, 3> p;
-    for (int k = 0; k < 3; ++k) {
-        if (!std::isfinite(v[k].x) || !std::isfinite(v[k].y) || !std::isfinite(v[k].depth) ||
-            !std::isfinite(v[k].inv_w))
-            return;
-        p[k] = {snap(v[k].x, options.subpixel_bits), snap(v[k].y, options.subpixel_bits)};
-    }
-    const double area = signed_double_area(p[0], p[1], p[2]);
-    if (area == 0.0 || !std::isfinite(area)) return;
-    if (options.cull == CullMode::back && area > 0.0) return;  // clockwise on the screen
-
-    build_edge_buffer(p, viewport.height, options.stepping, options.subpixel_bits, edges);
-    // [scan_setup]
+    ScanSetup setup;
+    if (!setup_scan(v, viewport.height, options, edges, setup)) return;
+    const std::array<glm::vec2, 3>& p = setup.p;
+    const double area = setup.area;
 
     // Interpolated channels: the depth key, and the barycentric weights. For perspective-
     // correct weights each corner's weights are pre-multiplied by its 1/w; the sum of the
@@ -231,22 +252,92 @@ void scan_triangle(std::array<ScreenVertex, 3> v, const std::array<glm::vec3, 3>
     // [scan_spans]
 }
 
-/// Clips a clip-space triangle, projects what is left to the device, and scan-converts it
-/// as a fan of triangles, calling `shade(const Fragment&)` for every covered pixel centre.
-/// The fragments' weights refer to the triangle as given, wherever it was cut.
-template <class Shade>
-void draw_triangle(const std::array<glm::vec4, 3>& clip, ProjectionKind kind,
-                   const Viewport& viewport, const RasterOptions& options, EdgeBuffer& edges,
-                   Shade&& shade) {
-    const ClippedPolygon polygon = clip_triangle(clip);
-    if (polygon.count < 3) return;
-    std::array<ScreenVertex, 5> screen;
-    for (int k = 0; k < polygon.count; ++k)
-        screen[k] = to_screen(polygon.corners[k].clip, viewport, kind);
+/// What became of a triangle in the triangle stage: the stage that dropped it, or drawn.
+enum class TriangleFate {
+    clipped_away,  ///< entirely outside the near or far plane (chapter 03)
+    degenerate,    ///< zero or non-finite area on the device, after sub-pixel snapping
+    culled,        ///< a back face, dropped (CullMode::back)
+    drawn,         ///< scan-converted
+};
+
+/// The triangle stage's answer for one triangle. Being cut is not a fate of its own: a
+/// triangle cut by the near or far plane goes on, and may still be degenerate or culled.
+struct TriangleOutcome {
+    TriangleFate fate = TriangleFate::clipped_away;  ///< what became of it
+    bool cut = false;  ///< clipping changed it (cut by the near or far plane), see was_cut()
+};
+
+/// A triangle clipped and projected: a convex polygon of 3 to 5 device vertices, drawn as
+/// a fan of triangles about its first corner.
+struct ScreenPolygon {
+    std::array<ScreenVertex, 5> vertex;  ///< the first `count` are valid, in order
+    std::array<glm::vec3, 5> bary;       ///< per vertex: its weights on the original triangle
+    int count = 0;                       ///< 3 to 5 when drawn, else 0
+};
+
+/// The deciding half of the triangle stage: clips a clip-space triangle (chapter 03),
+/// projects what is left to the device, and finds its area after snapping, which says
+/// whether it is degenerate or, when culling, a back face. When the fate is drawn, `out`
+/// holds the polygon for scan_polygon(); otherwise its count is 0.
+TriangleOutcome clip_project_cull(const std::array<glm::vec4, 3>& clip, ProjectionKind kind,
+                                  const Viewport& viewport, const RasterOptions& options,
+                                  ScreenPolygon& out);
+
+/// Calls `piece(vertices, bary)` for each triangle of the polygon's fan, with its three
+/// device vertices and their weights on the original triangle.
+template <class Piece>
+void for_each_fan_triangle(const ScreenPolygon& polygon, Piece&& piece) {
     for (int k = 1; k + 1 < polygon.count; ++k)
-        scan_triangle({screen[0], screen[k], screen[k + 1]},
-                      {polygon.corners[0].bary, polygon.corners[k].bary, polygon.corners[k + 1].bary},
-                      viewport, options, edges, shade);
+        piece(std::array<ScreenVertex, 3>{polygon.vertex[0], polygon.vertex[k], polygon.vertex[k + 1]},
+              std::array<glm::vec3, 3>{polygon.bary[0], polygon.bary[k], polygon.bary[k + 1]});
 }
+
+/// The drawing half of the triangle stage: scan-converts each triangle of the polygon's
+/// fan, calling `shade(const Fragment&)` for every covered pixel centre.
+template <class Shade>
+void scan_polygon(const ScreenPolygon& polygon, const Viewport& viewport, const RasterOptions& options,
+                  EdgeBuffer& edges, Shade&& shade) {
+    for_each_fan_triangle(polygon, [&](const std::array<ScreenVertex, 3>& v,
+                                       const std::array<glm::vec3, 3>& bary) {
+        scan_triangle(v, bary, viewport, options, edges, shade);
+    });
+}
+
+/// The triangle stage: clips a clip-space triangle, projects what is left to the device,
+/// drops it when degenerate or (when culling) a back face, and otherwise scan-converts it
+/// as a fan of triangles, calling `shade(const Fragment&)` for every covered pixel centre.
+/// The fragments' weights refer to the triangle as given, wherever it was cut. Returns what
+/// became of the triangle.
+template <class Shade>
+TriangleOutcome draw_triangle(const std::array<glm::vec4, 3>& clip, ProjectionKind kind,
+                              const Viewport& viewport, const RasterOptions& options, EdgeBuffer& edges,
+                              Shade&& shade) {
+    // [draw_triangle]
+    ScreenPolygon polygon;
+    const TriangleOutcome outcome = clip_project_cull(clip, kind, viewport, options, polygon);
+    if (outcome.fate == TriangleFate::drawn) scan_polygon(polygon, viewport, options, edges, shade);
+    return outcome;
+    // [draw_triangle]
+}
+
+/// How many triangles met each fate in the triangle stage (the names of RenderStats').
+struct TriangleCounts {
+    long long clipped_away = 0;  ///< entirely outside the near or far plane
+    long long clipped_cut = 0;   ///< cut by the near or far plane (whatever their fate)
+    long long degenerate = 0;    ///< zero area on the device
+    long long culled = 0;        ///< back faces dropped
+    long long drawn = 0;         ///< scan-converted
+
+    /// Counts one triangle.
+    void add(const TriangleOutcome& outcome) {
+        clipped_cut += outcome.cut;
+        switch (outcome.fate) {
+            case TriangleFate::clipped_away: ++clipped_away; break;
+            case TriangleFate::degenerate: ++degenerate; break;
+            case TriangleFate::culled: ++culled; break;
+            case TriangleFate::drawn: ++drawn; break;
+        }
+    }
+};
 
 }  // namespace motor
