@@ -22,6 +22,7 @@
 #include "motor/camera.hpp"
 #include "motor/canvas.hpp"
 #include "motor/cli.hpp"
+#include "motor/controls.hpp"
 #include "motor/framebuffer.hpp"
 #include "motor/image.hpp"
 #include "motor/mesh.hpp"

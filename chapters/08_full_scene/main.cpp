@@ -9,6 +9,7 @@
 #include "motor/assets.hpp"
 #include "motor/cli.hpp"
 #include "motor/controls.hpp"
+#include "motor/enum_names.hpp"
 #include "motor/error.hpp"
 #include "motor/framebuffer.hpp"
 #include "motor/image.hpp"
@@ -34,22 +35,10 @@ struct Request {
     std::string mesh;                           ///< replaces the scene's mesh when not empty
 };
 
-std::string shading_name(motor::ShadingMode mode) {
-    switch (mode) {
-        case motor::ShadingMode::flat:
-            return "flat";
-        case motor::ShadingMode::gouraud:
-            return "gouraud";
-        case motor::ShadingMode::phong:
-            return "phong";
-    }
-    return "?";
-}
-
 /// One line about what was loaded: the scene's own statistics.
 std::string describe(const motor::Scene& scene) {
     std::string s = std::to_string(scene.width) + "x" + std::to_string(scene.height) + ", " +
-                    shading_name(scene.shading) + "; meshes:";
+                    std::string(motor::enum_name(scene.shading)) + "; meshes:";
     for (const motor::SceneObject& o : scene.objects) {
         const motor::SceneMaterial& m = scene.materials[o.material];
         const int textured = m.texture ? o.textured_faces : 0;  // uvs alone show nothing
@@ -193,12 +182,9 @@ int main(int argc, char** argv) {
         // scene with four cameras can be seen from camera 4.
         r.camera = args.integer("camera", 1, 1, 1 << 20);
         r.material = args.integer("material", 0, 1, 1 << 20);
-        if (args.has("shading")) {
-            const std::string s = args.choice("shading", "phong", {"flat", "gouraud", "phong"});
-            r.shading = s == "flat"      ? motor::ShadingMode::flat
-                        : s == "gouraud" ? motor::ShadingMode::gouraud
-                                         : motor::ShadingMode::phong;
-        }
+        if (args.has("shading"))
+            r.shading = motor::parse_enum<motor::ShadingMode>(
+                args.choice("shading", "phong", motor::enum_names<motor::ShadingMode>()));
         r.rotate_y = args.number("rotate-y", 0.0f);
         if (args.has("blue")) r.blue = args.on_off("blue", true);
         r.keys = args.text("keys", "");

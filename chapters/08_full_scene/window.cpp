@@ -24,6 +24,7 @@ void run_window(motor::Scene&, motor::Controls, const WindowOptions&) {
 
 #include <SDL.h>
 
+#include "motor/enum_names.hpp"
 #include "motor/framebuffer.hpp"
 #include "motor/image.hpp"
 #include "motor/overlay.hpp"
@@ -189,7 +190,7 @@ private:
             // One line a frame: what a test (tests/gui) waits for, and what a user can follow.
             std::printf("frame %d: keys \"%s\", %dx%d, camera %d, %s, %s %.2f ms\n", frames_, keys_.c_str(),
                         frame_.width, frame_.height, controls_.view.camera + 1,
-                        motor::shading_mode_name(controls_.shading).c_str(), reshade ? "reshade" : "render",
+                        std::string(motor::enum_name(controls_.shading)).c_str(), reshade ? "reshade" : "render",
                         stats.times.total_ms);
             std::fflush(stdout);
         }

@@ -3,6 +3,7 @@
 
 #include <sstream>
 
+#include "motor/controls.hpp"
 #include "motor/framebuffer.hpp"
 #include "motor/render.hpp"
 #include "motor/scene.hpp"

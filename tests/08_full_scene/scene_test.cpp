@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "motor/camera.hpp"
+#include "motor/controls.hpp"
 #include "motor/error.hpp"
 #include "motor/normals.hpp"
 #include "motor/obj.hpp"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "motor/enum_names.hpp"
 #include "motor/error.hpp"
 
 namespace motor {
@@ -17,6 +18,54 @@ bool is_report_key(char key) {
 }
 
 }  // namespace
+
+View initial_view(const Scene& scene) {
+    View view;
+    for (const Light& light : scene.lighting.lights)
+        if (light.name == "blue") view.blue_on = light.on;
+    return view;
+}
+
+// [press_keys]
+void press_keys(View& view, const std::string& keys, const Scene& scene) {
+    // BEGIN SOLUTION chapter-08
+    const int cameras = static_cast<int>(scene.cameras.size());
+    const bool has_blue = std::any_of(scene.lighting.lights.begin(), scene.lighting.lights.end(),
+                                      [](const Light& l) { return l.name == "blue"; });
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        const char key = keys[i];
+        const std::string where = "key " + std::to_string(i + 1) + " of \"" + keys + "\"";
+        if (key >= '1' && key <= '3') {
+            const int camera = key - '1';
+            if (camera >= cameras)
+                throw Error(scene.file, where + ": the scene has no camera " + std::string(1, key) +
+                                            " (it has " + std::to_string(cameras) + ")");
+            view.camera = camera;
+        } else if (key == 'R' || key == 'r') {
+            // The angle is kept and the matrix rebuilt from it, so presses do not pile up
+            // rounding errors in the vertices (the report turned its vertex array in place).
+            view.turn_y += key_turn_degrees;
+        } else if (key == 'B' || key == 'b') {
+            if (!has_blue)
+                throw Error(scene.file, where + ": the scene has no light named \"blue\"");
+            view.blue_on = !view.blue_on;
+        } else {
+            // Braces, not "'" + std::string(1, key) + "'": that sets off a false -Wrestrict in GCC 12.
+            const std::string shown = key >= 32 && key < 127 ? std::string{'\'', key, '\''}
+                                                             : "byte " + std::to_string(key & 0xff);
+            throw Error("", where + ": unknown key " + shown + " (the keys are 1, 2, 3, R and B)");
+        }
+    }
+    // END SOLUTION
+}
+
+void apply_view(Scene& scene, const View& view) {
+    // BEGIN SOLUTION chapter-08
+    for (SceneObject& object : scene.objects) object.turn_y = view.turn_y;
+    if (Light* blue = find_light(scene, "blue")) blue->on = view.blue_on;
+    // END SOLUTION
+}
+// [press_keys]
 
 Controls initial_controls(const Scene& scene) {
     Controls controls;
@@ -91,18 +140,6 @@ void apply_controls(Scene& scene, const Controls& controls) {
     scene.interpolation = controls.interpolation;
 }
 
-std::string shading_mode_name(ShadingMode mode) {
-    switch (mode) {
-        case ShadingMode::flat:
-            return "flat";
-        case ShadingMode::gouraud:
-            return "gouraud";
-        case ShadingMode::phong:
-            return "phong";
-    }
-    return "?";
-}
-
 std::string describe_controls(const Scene& scene, const Controls& controls, const std::string& frame_line) {
     // A name is worth showing only when it says more than the number ("camera 1", "material1").
     const auto named = [](const std::string& kind, int index, const std::string& name) {
@@ -129,7 +166,7 @@ std::string describe_controls(const Scene& scene, const Controls& controls, cons
     s += '\n';
     s += named("material", material, scene.materials[material].name);
     s += "\nshading ";
-    s += shading_mode_name(controls.shading);
+    s += enum_name(controls.shading);
     s += controls.interpolation == Interpolation::perspective ? ", texture perspective-correct"
                                                                : ", texture affine";
     s += "\nlights:";

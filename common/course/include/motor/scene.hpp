@@ -6,6 +6,11 @@
 /// Everything a frame needs that does not change from frame to frame is done here, once,
 /// at load: meshes read, normalised, given vertex normals and (on their textured faces)
 /// uvs; textures read; cameras turned into matrices. The renderer then only reads a Scene.
+///
+/// Three files share the work: json_reader.hpp reads the JSON and names each value's place
+/// in messages, this file is the schema (the keys, their types, ranges and defaults, and
+/// what they become), and scene_prepare.hpp makes the meshes ready to draw. The keys of
+/// chapter 08's program, which change a loaded Scene, are the controls' (controls.hpp).
 
 #include <array>
 #include <cstdint>
@@ -21,34 +26,11 @@
 #include "motor/normals.hpp"
 #include "motor/projection.hpp"
 #include "motor/raster.hpp"
+#include "motor/scene_prepare.hpp"
 #include "motor/shading.hpp"
 #include "motor/texture.hpp"
 
 namespace motor {
-
-/// How a mesh is resized when it is loaded.
-enum class Normalization {
-    none,         ///< positions as the file gives them
-    unit_radius,  ///< bounding-box centre to the origin, farthest vertex at `radius`
-                  ///< (normalize_to_unit_radius)
-};
-
-/// Which normals a mesh is shaded with.
-enum class NormalSource {
-    area,   ///< vertex normals, faces weighted by area (kept from the OBJ when it has them
-            ///< everywhere)
-    angle,  ///< vertex normals, faces weighted by their angle at the vertex (the same)
-    faces,  ///< every corner gets its own face's normal: sharp edges, as a cube wants
-};
-
-/// A vertex as the shading stage sees it: one position with one normal. Corners of
-/// different triangles that share both are one vertex, lit once in Gouraud shading.
-struct ShadingVertex {
-    int position = 0;  ///< index into Mesh::positions
-    int normal = 0;    ///< index into Mesh::normals
-    /// Equality of both indices.
-    friend bool operator==(const ShadingVertex&, const ShadingVertex&) = default;
-};
 
 /// A mesh placed in the world, ready to draw.
 struct SceneObject {
@@ -118,35 +100,7 @@ Scene load_scene(const std::filesystem::path& file, const SceneLoadOptions& opti
 Scene parse_scene(const std::string& text, const std::string& name,
                   const std::filesystem::path& folder, const SceneLoadOptions& options = {});
 
-/// The distinct (position, normal) pairs of a mesh whose every corner has a normal, and
-/// each triangle's three indices into them.
-void build_shading_vertices(const Mesh& mesh, std::vector<ShadingVertex>& vertices,
-                            std::vector<std::array<int, 3>>& triangle_vertices);
-
 /// The light called `name`, or null.
 Light* find_light(Scene& scene, const std::string& name);
-
-/// What the report's keys change (report section 8): which camera looks, how far the
-/// objects have turned about the vertical axis, whether the blue light is on.
-struct View {
-    int camera = 0;       ///< index into Scene::cameras
-    float turn_y = 0.0f;  ///< degrees, added to every object's turn
-    bool blue_on = true;  ///< the light named "blue"
-};
-
-/// The degrees one press of R turns the objects.
-inline constexpr float key_turn_degrees = 30.0f;
-
-/// The view a scene starts in: camera 1, no turn, the blue light as the file says.
-View initial_view(const Scene& scene);
-
-/// Plays key presses in order: '1', '2', '3' choose a camera, 'R' (or 'r') turns the
-/// objects 30° about y, 'B' (or 'b') toggles the blue light. Throws motor::Error naming any
-/// other character, a camera the scene does not have, or B in a scene with no blue light.
-void press_keys(View& view, const std::string& keys, const Scene& scene);
-
-/// Sets every object's turn to `view.turn_y` and the light named "blue" on or off (a
-/// scene without one is left as it is).
-void apply_view(Scene& scene, const View& view);
 
 }  // namespace motor

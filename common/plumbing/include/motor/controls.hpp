@@ -1,7 +1,7 @@
 #pragma once
 /// \file controls.hpp
 /// \brief The keys of chapter 08's program, offline (`--keys`) and in its window
-/// (`--window`): the report's 1, 2, 3, R and B (section 8, scene.hpp's press_keys) and the
+/// (`--window`): the report's 1, 2, 3, R and B (section 8: a View, press_keys) and the
 /// three Motor adds, M (material), S (shading) and T (texture interpolation).
 ///
 /// Both paths play the same keys through the same functions, so a window that has been
@@ -12,10 +12,34 @@
 #include <string>
 
 #include "motor/raster.hpp"
+#include "motor/report.hpp"
 #include "motor/scene.hpp"
 #include "motor/shading.hpp"
 
 namespace motor {
+
+/// What the report's keys change (report section 8): which camera looks, how far the
+/// objects have turned about the vertical axis, whether the blue light is on.
+struct View {
+    int camera = 0;       ///< index into Scene::cameras
+    float turn_y = 0.0f;  ///< degrees, added to every object's turn
+    bool blue_on = true;  ///< the light named "blue"
+};
+
+/// The degrees one press of R turns the objects: the report's step (report.hpp).
+inline constexpr float key_turn_degrees = ReportScene{}.rotation_step_degrees;
+
+/// The view a scene starts in: camera 1, no turn, the blue light as the file says.
+View initial_view(const Scene& scene);
+
+/// Plays key presses in order: '1', '2', '3' choose a camera, 'R' (or 'r') turns the
+/// objects 30° about y, 'B' (or 'b') toggles the blue light. Throws motor::Error naming any
+/// other character, a camera the scene does not have, or B in a scene with no blue light.
+void press_keys(View& view, const std::string& keys, const Scene& scene);
+
+/// Sets every object's turn to `view.turn_y` and the light named "blue" on or off (a
+/// scene without one is left as it is).
+void apply_view(Scene& scene, const View& view);
 
 /// Everything the keys change. The report's part is a View; the rest are settings the
 /// scene file gives and that the keys M, S and T switch.
@@ -52,9 +76,6 @@ void play_controls(Controls& controls, const std::string& keys, const Scene& sce
 /// Puts the controls into the scene: apply_view(), then the material (when M was pressed),
 /// the shading and the interpolation.
 void apply_controls(Scene& scene, const Controls& controls);
-
-/// A shading mode's name as the options spell it: "flat", "gouraud", "phong".
-std::string shading_mode_name(ShadingMode mode);
 
 /// The state as short lines for the window's overlay: camera, material, shading and
 /// interpolation, lights, `frame_line` (the last frame's time) when not empty, and the keys.

@@ -1,0 +1,217 @@
+#include "motor/json_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "motor/error.hpp"
+
+namespace motor {
+
+using Json = nlohmann::json;
+
+namespace {
+
+std::string fmt(float v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+}
+
+}  // namespace
+
+void JsonNode::fail(const std::string& message) const {
+    throw Error(file_, path_.empty() ? message : path_ + ": " + message);
+}
+
+JsonNode JsonNode::operator[](const char* key) const {
+    expect_object();
+    if (!value_.contains(key)) fail(std::string("missing key \"") + key + "\"");
+    return {value_.at(key), path_.empty() ? key : path_ + "." + key, file_};
+}
+
+void JsonNode::only_keys(std::initializer_list<const char*> known) const {
+    expect_object();
+    for (const auto& item : value_.items()) {
+        // Not a structured binding: clang 14 cannot capture one in the lambda below.
+        const std::string& key = item.key();
+        if (std::find_if(known.begin(), known.end(), [&](const char* k) { return key == k; }) != known.end())
+            continue;
+        std::string list;
+        for (const char* k : known) list.append(list.empty() ? "" : ", ").append(k);
+        JsonNode(value_, path_.empty() ? key : path_ + "." + key, file_)
+            .fail("unknown key (known here: " + list + ")");
+    }
+}
+
+std::vector<JsonNode> JsonNode::elements(std::size_t min_count) const {
+    if (!value_.is_array()) fail("expected a list [...]");
+    if (value_.size() < min_count)
+        fail("expected at least " + std::to_string(min_count) + " element" + (min_count == 1 ? "" : "s"));
+    std::vector<JsonNode> out;
+    for (std::size_t i = 0; i < value_.size(); ++i)
+        out.emplace_back(value_[i], path_ + "[" + std::to_string(i) + "]", file_);
+    return out;
+}
+
+float JsonNode::number() const {
+    if (!value_.is_number()) fail("expected a number, got " + shown());
+    const double d = value_.get<double>();
+    const float f = static_cast<float>(d);
+    if (!std::isfinite(d) || !std::isfinite(f)) fail("expected a finite number, got " + shown());
+    return f;
+}
+
+float JsonNode::number(float lo, float hi) const {
+    const float f = number();
+    if (f < lo || f > hi) fail("expected a number from " + fmt(lo) + " to " + fmt(hi) + ", got " + shown());
+    return f;
+}
+
+float JsonNode::number_above(float lo) const {
+    const float f = number();
+    if (!(f > lo)) fail("expected a number greater than " + fmt(lo) + ", got " + shown());
+    return f;
+}
+
+int JsonNode::integer(long long lo, long long hi) const {
+    const bool whole = value_.is_number_integer() ||
+                       (value_.is_number_float() && std::isfinite(value_.get<double>()) &&
+                        value_.get<double>() == std::floor(value_.get<double>()));
+    const double d = value_.is_number() ? value_.get<double>() : 0.0;
+    if (!whole || d < static_cast<double>(lo) || d > static_cast<double>(hi))
+        fail("expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
+             shown());
+    return static_cast<int>(d);
+}
+
+bool JsonNode::boolean() const {
+    if (!value_.is_boolean()) fail("expected true or false, got " + shown());
+    return value_.get<bool>();
+}
+
+std::string JsonNode::text() const {
+    if (!value_.is_string()) fail("expected a string, got " + shown());
+    return value_.get<std::string>();
+}
+
+std::string JsonNode::name() const {
+    std::string s = text();
+    if (s.empty()) fail("expected a name, got an empty string");
+    return s;
+}
+
+int JsonNode::choice(std::initializer_list<const char*> choices) const {
+    int i = 0;
+    for (const char* c : choices) {
+        if (value_.is_string() && value_.get_ref<const std::string&>() == c) return i;
+        ++i;
+    }
+    std::string list;
+    for (const char* c : choices) list.append(list.empty() ? "" : "|").append(c);
+    fail("expected " + list + ", got " + shown());
+}
+
+glm::vec3 JsonNode::vec3() const {
+    if (!value_.is_array() || value_.size() != 3) fail("expected 3 numbers, got " + shown());
+    const auto e = elements();
+    return {e[0].number(), e[1].number(), e[2].number()};
+}
+
+glm::vec3 JsonNode::rgb(bool one_allowed) const {
+    glm::vec3 v;
+    if (one_allowed && value_.is_number()) {
+        v = glm::vec3(number());
+    } else if (value_.is_array() && value_.size() == 3 && value_[0].is_number() && value_[1].is_number() &&
+               value_[2].is_number()) {
+        v = vec3();
+    } else {
+        fail(std::string(one_allowed ? "expected 3 numbers or one" : "expected 3 numbers") + ", got " + shown());
+    }
+    if (v.r < 0.0f || v.g < 0.0f || v.b < 0.0f) fail("expected numbers >= 0, got " + shown());
+    // Capped like intensity and shininess, so that no product of the illumination model
+    // (coefficient x colour x intensity, summed over the lights) can overflow a float:
+    // an infinity there meets a zero (a black texel, a vanished highlight) and makes NaN.
+    if (v.r > 1e6f || v.g > 1e6f || v.b > 1e6f) fail("expected numbers up to 1e6, got " + shown());
+    return v;
+}
+
+std::string JsonNode::shown() const {
+    std::string s = value_.dump();
+    if (s.size() > 40) s = s.substr(0, 37) + "...";
+    return s;
+}
+
+void JsonNode::expect_object() const {
+    if (!value_.is_object()) fail("expected an object {...}, got " + shown());
+}
+
+Json parse_json(const std::string& text, const std::string& file) {
+    struct Frame {
+        bool array = false;
+        int index = -1;
+        std::string key;
+        std::set<std::string> keys;
+    };
+    std::vector<Frame> frames;
+    std::string duplicate;  // path of the first repeated key
+    auto path_of = [&](const std::string& last) {
+        std::string path;
+        for (std::size_t i = 0; i + 1 < frames.size(); ++i)
+            path += frames[i].array ? "[" + std::to_string(frames[i].index) + "]"
+                                    : (path.empty() ? "" : ".") + frames[i].key;
+        return path + (path.empty() ? "" : ".") + last;
+    };
+    const Json::parser_callback_t watch = [&](int, Json::parse_event_t event, Json& parsed) {
+        using E = Json::parse_event_t;
+        const bool in_array = !frames.empty() && frames.back().array;
+        switch (event) {
+            case E::object_start:
+            case E::array_start:
+                if (in_array) ++frames.back().index;
+                if (frames.size() >= static_cast<std::size_t>(max_json_depth))
+                    throw Error(file, "lists and objects nested more than " +
+                                          std::to_string(max_json_depth) + " deep");
+                frames.push_back({event == E::array_start, -1, "", {}});
+                break;
+            case E::object_end:
+            case E::array_end:
+                if (!frames.empty()) frames.pop_back();
+                break;
+            case E::key: {
+                const std::string key = parsed.get<std::string>();
+                frames.back().key = key;
+                if (!frames.back().keys.insert(key).second && duplicate.empty())
+                    duplicate = path_of(key);
+                break;
+            }
+            case E::value:
+                if (in_array) ++frames.back().index;
+                break;
+        }
+        return true;
+    };
+    try {
+        Json j = Json::parse(text, watch);
+        if (!duplicate.empty()) throw Error(file, duplicate + ": key given twice");
+        return j;
+    } catch (const Json::parse_error& e) {
+        // nlohmann's text starts "[json.exception.parse_error.101] parse error at line L,
+        // column C: "; the line goes into the error's place, the rest is kept.
+        std::string message = e.what();
+        if (const auto colon = message.find(": "); colon != std::string::npos)
+            message = message.substr(colon + 2);
+        const std::size_t end = std::min<std::size_t>(e.byte, text.size());
+        const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + end, '\n'));
+        throw Error(file, line, "not valid JSON: " + message);
+    } catch (const Json::exception& e) {
+        // A number too large even for a double (1e999): nlohmann refuses it here.
+        std::string message = e.what();
+        if (const auto bracket = message.find("] "); bracket != std::string::npos)
+            message = message.substr(bracket + 2);
+        throw Error(file, "not valid JSON: " + message);
+    }
+}
+
+}  // namespace motor
