@@ -85,13 +85,42 @@ TEST(SceneFile, ReportSceneHoldsTheReportsNumbers) {
     EXPECT_EQ(bunny.rotation, glm::vec3(0.0f));
     EXPECT_EQ(bunny.translation, glm::vec3(0.0f));
 
-    // And with report.hpp, the numbers every chapter shares.
+    // And with report.hpp, where the report's scene is stated once: every number of the file
+    // is one of its numbers.
     const motor::ReportScene r = motor::report_scene();
     EXPECT_EQ(scene.width, r.width);
     EXPECT_EQ(scene.height, r.height);
+    EXPECT_EQ(scene.background, r.background);
     EXPECT_EQ(static_cast<int>(scene.cameras.size()), r.camera_count);
-    EXPECT_EQ(scene.cameras[0].projection.focal,
-              1.0f / std::tan(glm::radians(r.fovy_degrees) / 2.0f));
+    for (std::size_t i = 0; i < scene.cameras.size(); ++i) {
+        const motor::Projection& p = scene.cameras[i].projection;
+        EXPECT_EQ(p.focal, 1.0f / std::tan(glm::radians(r.fovy_degrees) / 2.0f)) << "camera " << i + 1;
+        EXPECT_EQ(p.near, r.near) << "camera " << i + 1;
+        EXPECT_EQ(p.far, r.far) << "camera " << i + 1;
+    }
+    ASSERT_EQ(scene.materials.size(), r.materials.size());
+    for (std::size_t i = 0; i < r.materials.size(); ++i) {
+        const motor::SceneMaterial& m = scene.materials[i];
+        const motor::ReportMaterial& want = r.materials[i];
+        EXPECT_EQ(m.name, want.name);
+        EXPECT_EQ(m.material.ambient, glm::vec3(want.ambient));
+        EXPECT_EQ(m.material.diffuse, glm::vec3(want.diffuse));
+        EXPECT_EQ(m.material.specular, glm::vec3(want.specular));
+        EXPECT_EQ(m.material.shininess, want.shininess);
+        EXPECT_TRUE(m.texture_path.string().ends_with(std::string(want.texture))) << m.texture_path;
+    }
+    EXPECT_EQ(bunny.material, r.bunny_material - 1);
+    // Cameras 1 and 3 exactly as printed; camera 2 as intended (chapter 02), from the same numbers.
+    for (int k : {1, 3}) {
+        const motor::ReportCamera& c = r.cameras[static_cast<std::size_t>(k - 1)];
+        for (int row = 0; row < 3; ++row) {
+            for (int col = 0; col < 3; ++col)
+                EXPECT_EQ(scene.cameras[k - 1].world_to_camera[col][row], c.rows[row][col]) << "camera " << k;
+            EXPECT_EQ(scene.cameras[k - 1].world_to_camera[3][row], c.translation[row]) << "camera " << k;
+        }
+    }
+    EXPECT_EQ(glm::vec3(scene.cameras[1].world_to_camera[3]), r.camera2_translation);
+    EXPECT_NEAR(scene.cameras[1].world_to_camera[2][0], std::sin(glm::radians(double(r.camera2_degrees))), 1e-7);
     EXPECT_EQ(scene.lighting.ambient, r.ambient);
     for (std::size_t i = 0; i < r.lights.size(); ++i) {
         EXPECT_EQ(scene.lighting.lights[i].name, r.lights[i].name);

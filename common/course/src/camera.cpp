@@ -1,6 +1,7 @@
 #include "motor/camera.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -9,6 +10,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "motor/error.hpp"
+#include "motor/report.hpp"
 
 namespace motor {
 
@@ -100,10 +102,8 @@ float orthonormality_error(const CameraFrame& frame) {
 
 namespace {
 /// A world→camera matrix from its three printed rows [r | t].
-glm::mat4 from_rows(const glm::vec3& r0, const glm::vec3& r1, const glm::vec3& r2,
-                    const glm::vec3& t) {
+glm::mat4 from_rows(const std::array<glm::vec3, 3>& rows, const glm::vec3& t) {
     glm::mat4 m(1.0f);
-    const glm::vec3 rows[3] = {r0, r1, r2};
     for (int row = 0; row < 3; ++row) {
         for (int col = 0; col < 3; ++col) m[col][row] = rows[row][col];
         m[3][row] = t[row];
@@ -114,20 +114,14 @@ glm::mat4 from_rows(const glm::vec3& r0, const glm::vec3& r1, const glm::vec3& r
 
 // [report_cameras]
 glm::mat4 report_camera(int which, Camera2Reading reading) {
-    switch (which) {
-    case 1:
-        return from_rows({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, -2});
-    case 2: {
-        if (reading == Camera2Reading::as_printed)
-            return from_rows({0.86f, 0, 0.5f}, {0, 1, 0}, {-0.5f, 0, 0.86f}, {0, 5, -2});
-        const float c = std::cos(glm::radians(30.0f)), s = std::sin(glm::radians(30.0f));
-        return from_rows({c, 0, s}, {0, 1, 0}, {-s, 0, c}, {0, 0.5f, -2});
-    }
-    case 3:
-        return from_rows({-1, 0, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, -2});
-    default:
+    // The printed numbers live in report.hpp, with the rest of the report's scene.
+    const ReportScene scene = report_scene();
+    if (which < 1 || which > static_cast<int>(scene.cameras.size()))
         throw Error("", "the report has cameras 1, 2 and 3, not camera " + std::to_string(which));
-    }
+    const ReportCamera& printed = scene.cameras[static_cast<std::size_t>(which - 1)];
+    if (which != 2 || reading == Camera2Reading::as_printed) return from_rows(printed.rows, printed.translation);
+    const float c = std::cos(glm::radians(scene.camera2_degrees)), s = std::sin(glm::radians(scene.camera2_degrees));
+    return from_rows({glm::vec3(c, 0, s), glm::vec3(0, 1, 0), glm::vec3(-s, 0, c)}, scene.camera2_translation);
 }
 // [report_cameras]
 

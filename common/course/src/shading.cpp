@@ -14,16 +14,12 @@
 namespace motor {
 
 Material report_material(int which) {
-    // Report 5.1 lists RGBA quadruples with alpha 1 and equal R, G, B: grey surfaces.
-    // Material 2's numbers are the classic "polished silver" of OpenGL material tables.
-    switch (which) {
-    case 1:
-        return {glm::vec3(0.0f), glm::vec3(0.50f), glm::vec3(0.70f), 32.0f};
-    case 2:
-        return {glm::vec3(0.23125f), glm::vec3(0.2775f), glm::vec3(0.773911f), 89.6f};
-    default:
+    // The numbers live in report.hpp, with the rest of the report's scene.
+    const ReportScene scene = report_scene();
+    if (which < 1 || which > static_cast<int>(scene.materials.size()))
         throw Error("", "no material " + std::to_string(which) + " in the report (1 or 2)");
-    }
+    const ReportMaterial& m = scene.materials[static_cast<std::size_t>(which - 1)];
+    return {glm::vec3(m.ambient), glm::vec3(m.diffuse), glm::vec3(m.specular), m.shininess};
 }
 
 Lighting report_lighting() {
