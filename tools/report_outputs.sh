@@ -141,7 +141,7 @@ rows=(
     max_ms=$(sed -n 's/.*max_ms=\([0-9.]*\).*/\1/p' <<<"$line")
     [[ $k -eq 0 ]] && first_ms=$median_ms
     k=$((k + 1))
-    printf '<tr class="markdownTableRow%s"><td class="markdownTableBodyNone">%s</td><td class="markdownTableBodyNone"><code>%s</code></td><td class="markdownTableBodyNone" style="text-align:right">%s</td><td class="markdownTableBodyNone" style="text-align:right">%s … %s</td></tr>\n' \
+    printf '<tr class="markdownTableRow%s"><td class="markdownTableBodyNone">%s</td><td class="markdownTableBodyNone"><code>%s</code></td><td class="markdownTableBodyNone" style="text-align:right">%s</td><td class="markdownTableBodyNone" style="text-align:right; white-space:nowrap">%s … %s</td></tr>\n' \
       "$([[ $((k % 2)) -eq 1 ]] && echo Odd || echo Even)" "$label" "${args:+$args }--renderer plain --frames 20" \
       "$median_ms" "$min_ms" "$max_ms"
   done
