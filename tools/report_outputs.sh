@@ -19,7 +19,7 @@ include=$2
 out=${3:-out}
 bin=$build/bin
 runs=$out/report-runs
-for n in 01 02 04 06 08; do
+for n in 01 02 03 04 05 06 08; do
   [[ -x $bin/chapter-$n ]] || { echo "report_outputs: $bin/chapter-$n not built" >&2; exit 1; }
 done
 mkdir -p "$include" "$runs" "$out/chapter-08"
@@ -84,6 +84,27 @@ publish chapter01_load_times.txt
 } > "$tmp/chapter02_camera2.txt"
 grep -q "camera 2 as printed" "$tmp/chapter02_camera2.txt" || { echo "report_outputs: chapter-02 printed no camera 2" >&2; exit 1; }
 publish chapter02_camera2.txt
+
+# Chapter 03: how many vertices each picture's camera sees.
+{
+  run 0 "$bin/chapter-03" --out "$runs/chapter-03" > "$tmp/c3"
+  grep -E '^\$|^  project ' "$tmp/c3"
+} > "$tmp/chapter03_in_view.txt"
+grep -q "project camera2_printed .* 0 vertices in view" "$tmp/chapter03_in_view.txt" \
+  || { echo "report_outputs: chapter-03 printed no empty camera2_printed picture" >&2; exit 1; }
+publish chapter03_in_view.txt
+
+# Chapter 05: the cube's corners, area- against angle-weighted, and the bunny's largest and
+# mean difference.
+{
+  run 0 "$bin/chapter-05" --out "$runs/chapter-05" > "$tmp/c5"
+  head -n 1 "$tmp/c5"
+  awk '/^  cube corner/ { on = 1 } on && /^  [0-9] / { print; next } on && !/^  cube corner/ { on = 0 } /^  cube corner/ { print }
+       /^  area vs angle/ { print }' "$tmp/c5"
+} > "$tmp/chapter05_normals.txt"
+[[ $(grep -cE '^  [0-7] \(' "$tmp/chapter05_normals.txt") -eq 8 ]] \
+  || { echo "report_outputs: chapter-05 printed no table of the cube's eight corners" >&2; exit 1; }
+publish chapter05_normals.txt
 
 # Chapter 04: the scan conversion's time and fragments, culled or not, exact or
 # incremental stepping.
