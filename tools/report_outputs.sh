@@ -123,6 +123,13 @@ publish chapter05_normals.txt
 } > "$tmp/chapter04_scan_times.txt"
 publish chapter04_scan_times.txt
 
+# Chapter 04: the report's truncating buffer against the top-left rule on a fan.
+{
+  run 0 "$bin/chapter-04" --frames 1 --out "$runs/chapter-04" | grep -E '^\$|^  truncation demo '
+} > "$tmp/chapter04_truncation.txt"
+grep -q "truncation demo" "$tmp/chapter04_truncation.txt" || { echo "report_outputs: chapter-04 printed no truncation demo" >&2; exit 1; }
+publish chapter04_truncation.txt
+
 # Chapter 06: each picture's time, median of 21 renders.
 {
   run 0 "$bin/chapter-06" --repeat 21 --out "$runs/chapter-06" > "$tmp/c6"
