@@ -73,26 +73,43 @@ enum class Mistake {
 };
 
 // [mistakes]
-/// The illumination model with one mistake in it (the correct one is phong_model()).
+/// The illumination model with one mistake in it, made of the course's own terms
+/// (shading.hpp): only the mistaken piece is written here, so each picture shows what that
+/// one piece changes. The right model is phong_model().
 glm::vec3 mistaken_model(Mistake mistake, const ShadingContext& c, const glm::vec3& p, const glm::vec3& n) {
-    const Material& m = c.material;
-    glm::vec3 color = m.ambient * c.ambient_light;
-    const glm::vec3 o = safe_normalize(-p);
-    for (const LightInCamera& light : c.lights) {
-        const glm::vec3 l = safe_normalize(light.position - p);
-        const float n_dot_l = glm::dot(n, l);
-        // Unclamped, a light behind the surface has n·l < 0 and takes light away.
-        color += m.diffuse * light.radiance * (mistake == Mistake::unclamped_diffuse ? n_dot_l : std::max(n_dot_l, 0.0f));
-        if (!(n_dot_l > 0.0f)) continue;
-        float cosine = 0.0f;
-        switch (mistake) {
-        case Mistake::report_eq4: cosine = glm::dot(o, l); break;
-        case Mistake::report_eq5: cosine = glm::dot(o, 2.0f * glm::dot(o, l) * n - l); break;
-        default: cosine = glm::dot(o, 2.0f * n_dot_l * n - l); break;
+    switch (mistake) {
+    case Mistake::not_renormalized:  // the model is right; its normal is the blend as it is
+        return shade_point(c, p, n);
+    case Mistake::unclamped_diffuse: {
+        // The right model, plus what n·l without max(·, 0) adds for each light behind the
+        // surface: a negative diffuse term, which takes that light's colour away.
+        glm::vec3 color = shade_point(c, p, n);
+        for (const LightInCamera& light : c.lights) {
+            const float behind = glm::dot(n, light_direction(light.position, p));
+            if (behind < 0.0f) color += diffuse_term(c.material, c.albedo, light.radiance, behind);
         }
-        if (cosine > 0.0f) color += m.specular * light.radiance * std::pow(cosine, m.shininess);
+        return color;
     }
-    return color;
+    case Mistake::report_eq4:
+    case Mistake::report_eq5: {
+        // The right ambient and diffuse terms (the model without its highlight), then the
+        // highlight as the report prints it, where the light reaches the surface.
+        ShadingContext without_highlight = c;
+        without_highlight.material.specular = glm::vec3(0.0f);
+        glm::vec3 color = shade_point(without_highlight, p, n);
+        const glm::vec3 o = view_direction(p);
+        for (const LightInCamera& light : c.lights) {
+            const glm::vec3 l = light_direction(light.position, p);
+            if (!(glm::dot(n, l) > 0.0f)) continue;
+            const float printed = mistake == Mistake::report_eq4
+                                      ? glm::dot(o, l)                                // eq. (4): (o·l)^ρ
+                                      : glm::dot(o, 2.0f * glm::dot(o, l) * n - l);  // eq. (5): h = 2(o·l)n − l
+            if (printed > 0.0f) color += specular_term(c.material, light.radiance, printed);
+        }
+        return color;
+    }
+    }
+    return shade_point(c, p, n);
 }
 // [mistakes]
 

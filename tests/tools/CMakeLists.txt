@@ -10,4 +10,8 @@ if(MOTOR_PYTHON3)
   set_tests_properties(tools.layers PROPERTIES LABELS tools TIMEOUT 60)
   add_test(NAME tools.answer_search COMMAND ${MOTOR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_answer_search.py)
   set_tests_properties(tools.answer_search PROPERTIES LABELS tools TIMEOUT 60)
+  # No starter copy holds its chapter's answers outside the student's regions (well under 5 s).
+  add_test(NAME tools.starter_holds_no_answers
+           COMMAND ${MOTOR_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/make_starter.py answers)
+  set_tests_properties(tools.starter_holds_no_answers PROPERTIES LABELS tools TIMEOUT 120)
 endif()
