@@ -2,6 +2,7 @@
 // test never drops a triangle that render() would draw a pixel of; back faces go only on
 // closed meshes, whatever way the camera turns them; whole meshes outside the view go.
 
+#include <bit>
 #include <random>
 
 #include "fast_helpers.hpp"
@@ -151,6 +152,26 @@ TEST(FastSkips, GridCentresAreTheScanConvertersCentres) {
                 << "g " << g << ", bits " << bits;
             ASSERT_EQ(motor::grid_first_centre(g, bits, 0, 400), motor::first_centre_at_or_after(v, 0, 400));
         }
+}
+
+TEST(FastSkips, GridRoundIsSnapInIntegers) {
+    // Every float v·2^bits below 2^23 in a stride, halves and their neighbours among them.
+    for (const int bits : {0, 1, 4, 8, 16}) {
+        const float scale = static_cast<float>(1 << bits);
+        for (std::uint32_t u = 0; u < std::bit_cast<std::uint32_t>(8388607.0f); u += 997) {
+            for (const float scaled : {std::bit_cast<float>(u), -std::bit_cast<float>(u)}) {
+                const float v = scaled / scale;  // exact: a power of two
+                ASSERT_EQ(static_cast<float>(motor::grid_round(scaled)), motor::snap(v, bits) * scale)
+                    << "scaled " << scaled << ", bits " << bits;
+            }
+        }
+        for (int k = -2000; k <= 2000; ++k) {  // the halves themselves, where the rule shows
+            const float half = static_cast<float>(k) + 0.5f;
+            for (const float scaled : {half, std::nextafter(half, 0.0f), std::nextafter(half, 1e9f)})
+                ASSERT_EQ(static_cast<float>(motor::grid_round(scaled)), motor::snap(scaled / scale, bits) * scale)
+                    << "scaled " << scaled;
+        }
+    }
 }
 
 TEST(FastSkips, ClosedMeshesAreRecognised) {

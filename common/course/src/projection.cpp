@@ -172,19 +172,4 @@ bool in_view_volume(const glm::vec4& c) {
            c.z <= c.w;
 }
 
-// [to_screen]
-ScreenVertex to_screen(const glm::vec4& clip, const Viewport& viewport, ProjectionKind kind) {
-    // BEGIN SOLUTION chapter-03
-    // Divided, not multiplied by 1/w, so that x = ±w lands exactly on ±1.
-    const glm::vec3 ndc = glm::vec3(clip) / clip.w;
-    ScreenVertex v;
-    v.x = (ndc.x + 1.0f) * 0.5f * static_cast<float>(viewport.width);
-    v.y = (1.0f - ndc.y) * 0.5f * static_cast<float>(viewport.height);  // y down
-    v.inv_w = 1.0f / clip.w;
-    v.depth = kind == ProjectionKind::perspective ? v.inv_w : -ndc.z;
-    return v;
-    // END SOLUTION
-}
-// [to_screen]
-
 }  // namespace motor

@@ -382,15 +382,9 @@ template <bool Perspective>
 MOTOR_VECTOR_CLONES void transform_vertices(const FastMesh& m, const glm::mat4& model_to_camera,
                         const glm::mat4& camera_to_clip, float width, float height, float scale, std::size_t begin,
                         std::size_t end, ObjectFrame& f) {
-    // Scalars, not arrays: the vectoriser then keeps them in registers.
-    const float m00 = model_to_camera[0][0], m01 = model_to_camera[0][1], m02 = model_to_camera[0][2], m03 = model_to_camera[0][3];
-    const float m10 = model_to_camera[1][0], m11 = model_to_camera[1][1], m12 = model_to_camera[1][2], m13 = model_to_camera[1][3];
-    const float m20 = model_to_camera[2][0], m21 = model_to_camera[2][1], m22 = model_to_camera[2][2], m23 = model_to_camera[2][3];
-    const float m30 = model_to_camera[3][0], m31 = model_to_camera[3][1], m32 = model_to_camera[3][2], m33 = model_to_camera[3][3];
-    const float q00 = camera_to_clip[0][0], q01 = camera_to_clip[0][1], q02 = camera_to_clip[0][2], q03 = camera_to_clip[0][3];
-    const float q10 = camera_to_clip[1][0], q11 = camera_to_clip[1][1], q12 = camera_to_clip[1][2], q13 = camera_to_clip[1][3];
-    const float q20 = camera_to_clip[2][0], q21 = camera_to_clip[2][1], q22 = camera_to_clip[2][2], q23 = camera_to_clip[2][3];
-    const float q30 = camera_to_clip[3][0], q31 = camera_to_clip[3][1], q32 = camera_to_clip[3][2], q33 = camera_to_clip[3][3];
+    // Local copies: the vectoriser then keeps them in registers.
+    const glm::mat4 M = model_to_camera, Q = camera_to_clip;
+    const Viewport viewport{static_cast<int>(width), static_cast<int>(height)};
     const float* __restrict xs = m.x.data();
     const float* __restrict ys = m.y.data();
     const float* __restrict zs = m.z.data();
@@ -400,36 +394,24 @@ MOTOR_VECTOR_CLONES void transform_vertices(const FastMesh& m, const glm::mat4& 
     const float limit = 8388608.0f;  // 2^23
     // No iteration depends on another (the pointers alias nothing), which GCC cannot prove
     // for this many arrays: say so, so that it vectorises without run-time alias checks.
-#pragma omp simd
+    // (`GCC ivdep`, not `omp simd`, which would keep the course's vectors in memory.)
+#pragma GCC ivdep
     for (std::size_t i = begin; i < end; ++i) {
-        const float x = xs[i], y = ys[i], z = zs[i];
-        const float p0 = (m00 * x + m10 * y) + (m20 * z + m30 * 1.0f);
-        const float p1 = (m01 * x + m11 * y) + (m21 * z + m31 * 1.0f);
-        const float p2 = (m02 * x + m12 * y) + (m22 * z + m32 * 1.0f);
-        const float p3 = (m03 * x + m13 * y) + (m23 * z + m33 * 1.0f);
-        const float q0 = (q00 * p0 + q10 * p1) + (q20 * p2 + q30 * p3);
-        const float q1 = (q01 * p0 + q11 * p1) + (q21 * p2 + q31 * p3);
-        const float q2 = (q02 * p0 + q12 * p1) + (q22 * p2 + q32 * p3);
-        const float q3 = (q03 * p0 + q13 * p1) + (q23 * p2 + q33 * p3);
-        camera[i] = {p0, p1, p2, 0.0f};
-        const int finite = (std::fabs(q0) <= FLT_MAX) & (std::fabs(q1) <= FLT_MAX) &
-                           (std::fabs(q2) <= FLT_MAX) & (std::fabs(q3) <= FLT_MAX);
-        const int inside = (q2 >= -q3) & (q2 <= q3) & (q3 >= min_clip_w);
-        // to_screen(): divided, not multiplied by 1/w.
-        const float ndc_x = q0 / q3, ndc_y = q1 / q3, ndc_z = q2 / q3;
-        const float sx = (ndc_x + 1.0f) * 0.5f * width;
-        const float sy = (1.0f - ndc_y) * 0.5f * height;
-        const float iw = 1.0f / q3;
-        const float key = Perspective ? iw : -ndc_z;
-        // snap(): round half away from zero, on the grid of `scale` steps per pixel.
+        // object_in_camera()'s two products and to_screen(), the course's own functions.
+        const glm::vec4 p = M * glm::vec4(xs[i], ys[i], zs[i], 1.0f);
+        const glm::vec4 q = Q * p;
+        camera[i] = {p.x, p.y, p.z, 0.0f};
+        const int finite = (std::fabs(q.x) <= FLT_MAX) & (std::fabs(q.y) <= FLT_MAX) &
+                           (std::fabs(q.z) <= FLT_MAX) & (std::fabs(q.w) <= FLT_MAX);
+        const int inside = (q.z >= -q.w) & (q.z <= q.w) & (q.w >= min_clip_w);
+        const ScreenVertex v =
+            to_screen(q, viewport, Perspective ? ProjectionKind::perspective : ProjectionKind::orthographic);
+        const float sx = v.x, sy = v.y, iw = v.inv_w, key = v.depth;
+        // snap() on the grid of `scale` steps per pixel, in integers (raster.hpp's grid_round()).
         const float vx = sx * scale, vy = sy * scale;
         const int in_grid = (std::fabs(vx) < limit) & (std::fabs(vy) < limit) & (std::fabs(key) <= FLT_MAX) &
                             (std::fabs(iw) <= FLT_MAX);
-        const float sxc = in_grid ? vx : 0.0f, syc = in_grid ? vy : 0.0f;
-        std::int32_t ix = static_cast<std::int32_t>(sxc), iy = static_cast<std::int32_t>(syc);
-        const float fx = sxc - static_cast<float>(ix), fy = syc - static_cast<float>(iy);
-        ix += (fx >= 0.5f) - (fx <= -0.5f);
-        iy += (fy >= 0.5f) - (fy <= -0.5f);
+        const std::int32_t ix = grid_round(in_grid ? vx : 0.0f), iy = grid_round(in_grid ? vy : 0.0f);
         const int on_grid = (ix < (1 << 23)) & (ix > -(1 << 23)) & (iy < (1 << 23)) & (iy > -(1 << 23));
         // How many of the fixed-point path's four conditions hold (finite; inside near and
         // far; on the float grid; the snapped position within ±2^23 grid units): fast_vertex
@@ -441,24 +423,17 @@ MOTOR_VECTOR_CLONES void transform_vertices(const FastMesh& m, const glm::mat4& 
 
 /// Per normal: normal_matrix(model→camera) · n, then safe_normalize(), as object_in_camera().
 MOTOR_VECTOR_CLONES
-void transform_normals(const FastMesh& m, const glm::mat3& N, std::size_t begin, std::size_t end, ObjectFrame& f) {
-    const float a00 = N[0][0], a01 = N[0][1], a02 = N[0][2];
-    const float a10 = N[1][0], a11 = N[1][1], a12 = N[1][2];
-    const float a20 = N[2][0], a21 = N[2][1], a22 = N[2][2];
+void transform_normals(const FastMesh& m, const glm::mat3& normal_to_camera, std::size_t begin, std::size_t end,
+                       ObjectFrame& f) {
+    const glm::mat3 N = normal_to_camera;  // a local copy: kept in registers
     const float* __restrict xs = m.nx.data();
     const float* __restrict ys = m.ny.data();
     const float* __restrict zs = m.nz.data();
     Vec4* __restrict out = f.normal.data();
-#pragma omp simd
+#pragma GCC ivdep
     for (std::size_t i = begin; i < end; ++i) {
-        const float x = xs[i], y = ys[i], z = zs[i];
-        const float a = a00 * x + a10 * y + a20 * z;
-        const float b = a01 * x + a11 * y + a21 * z;
-        const float c = a02 * x + a12 * y + a22 * z;
-        const float ls = a * a + b * b + c * c;
-        const int ok = (ls > 0.0f) & (ls <= FLT_MAX);
-        const float s = std::sqrt(ls);
-        out[i] = {ok ? a / s : 0.0f, ok ? b / s : 0.0f, ok ? c / s : 0.0f, 0.0f};
+        const glm::vec3 n = safe_normalize(N * glm::vec3(xs[i], ys[i], zs[i]));
+        out[i] = {n.x, n.y, n.z, 0.0f};
     }
 }
 

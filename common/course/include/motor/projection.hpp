@@ -10,6 +10,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "motor/error.hpp"
+
 namespace motor {
 
 /// The two projections of the report.
@@ -94,7 +96,21 @@ struct ScreenVertex {
 /// top-left corner (0, 0) and NDC (1, −1) its bottom-right corner (width, height), exactly.
 /// The depth key is 1/w (the report's 1/z: w = −z for a perspective projection) and
 /// −z_ndc for an orthographic one, where 1/z would not be affine on the screen.
-/// `clip.w` must be positive (clip_triangle guarantees it).
-ScreenVertex to_screen(const glm::vec4& clip, const Viewport& viewport, ProjectionKind kind);
+/// `clip.w` must be positive (clip_triangle guarantees it). Inline: the fast renderer's vertex loop
+/// calls it too.
+// [to_screen]
+inline ScreenVertex to_screen(const glm::vec4& clip, const Viewport& viewport, ProjectionKind kind) {
+    // BEGIN SOLUTION chapter-03
+    // Divided, not multiplied by 1/w, so that x = ±w lands exactly on ±1.
+    const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+    ScreenVertex v;
+    v.x = (ndc.x + 1.0f) * 0.5f * static_cast<float>(viewport.width);
+    v.y = (1.0f - ndc.y) * 0.5f * static_cast<float>(viewport.height);  // y down
+    v.inv_w = 1.0f / clip.w;
+    v.depth = kind == ProjectionKind::perspective ? v.inv_w : -ndc.z;
+    return v;
+    // END SOLUTION
+}
+// [to_screen]
 
 }  // namespace motor

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -101,6 +102,25 @@ inline float snap(float v, int bits) {
     if (bits < 0 || !(std::fabs(v) < 8388608.0f)) return v;
     const float scale = static_cast<float>(1 << std::min(bits, max_subpixel_bits));
     return std::round(v * scale) / scale;
+}
+
+/// snap() in integers, for a renderer that keeps vertices on the grid: the grid coordinate
+/// std::round(scaled) of scaled = v·2^bits (|scaled| < 2^23), which snap() divides by 2^bits.
+/// Written with a truncation, which a vector loop computes, and equal to std::round: below
+/// 2^23 the truncated t and the fraction scaled − t are exact floats, so stepping one away
+/// from zero where |fraction| ≥ ½ is std::round's half-away-from-zero rule.
+inline std::int32_t grid_round(float scaled) {
+    const auto t = static_cast<std::int32_t>(scaled);
+    const float fraction = scaled - static_cast<float>(t);
+    return t + (fraction >= 0.5f) - (fraction <= -0.5f);
+}
+
+/// first_centre_at_or_after(g / 2^bits, lo, hi) in integers, for a grid coordinate g:
+/// ceil(g / 2^bits − ½), clamped. Equal to the float version for |g| < 2^23, where
+/// g / 2^bits − ½ is exact in float.
+inline int grid_first_centre(std::int32_t g, int bits, int lo, int hi) {
+    const std::int64_t c = (2 * std::int64_t(g) + (std::int64_t(1) << bits) - 1) >> (bits + 1);
+    return static_cast<int>(std::clamp<std::int64_t>(c, lo, hi));
 }
 
 /// Twice the signed area of a clipped polygon (a fan of `count` corners) on the device,

@@ -165,18 +165,11 @@ FastScene prepare_fast(const Scene& scene);
 bool is_closed(const Mesh& mesh);
 
 /// A device-space vertex on the sub-pixel grid of `bits` bits: x·2^bits and y·2^bits, which
-/// snapping (raster.hpp's snap()) makes integers.
+/// snapping (raster.hpp's snap(), in integers grid_round()) makes integers.
 struct GridPoint {
     std::int32_t x = 0;  ///< device x · 2^bits
     std::int32_t y = 0;  ///< device y · 2^bits
 };
-
-/// first_centre_at_or_after(g / 2^bits, lo, hi) in integers: ceil(g / 2^bits − ½), clamped.
-/// Equal to the float version for |g| < 2^23, where g / 2^bits − ½ is exact in float.
-inline int grid_first_centre(std::int32_t g, int bits, int lo, int hi) {
-    const std::int64_t c = (2 * std::int64_t(g) + (std::int64_t(1) << bits) - 1) >> (bits + 1);
-    return static_cast<int>(std::clamp<std::int64_t>(c, lo, hi));
-}
 
 /// The cull_small test, as the fast loop runs it: true when the bounding box of a triangle
 /// on the grid holds a pixel centre of the width × height device, i.e. rows
