@@ -131,7 +131,7 @@ glm::vec3 JsonNode::rgb(bool one_allowed) const {
     }
     if (v.r < 0.0f || v.g < 0.0f || v.b < 0.0f) fail("expected numbers >= 0, got " + shown());
     // Capped like intensity and shininess, so that no product of the illumination model
-    // (coefficient x colour x intensity, summed over the lights) can overflow a float:
+    // (coefficient × colour × intensity, summed over the lights) can overflow a float:
     // an infinity there meets a zero (a black texel, a vanished highlight) and makes NaN.
     if (v.r > 1e6f || v.g > 1e6f || v.b > 1e6f) fail("expected numbers up to 1e6, got " + shown());
     return v;

@@ -123,7 +123,7 @@ void copy_faces(const std::vector<tinyobj::shape_t>& shapes, const ObjCheck& che
                 const std::string& name) {
     std::size_t triangles = 0;
     for (const ObjFace& face : checked.faces) triangles += static_cast<std::size_t>(std::max(face.corners - 2, 0));
-    mesh.triangles.reserve(triangles);  // one allocation, not a doubling vector's 2x at the peak
+    mesh.triangles.reserve(triangles);  // one allocation, not a doubling vector's 2× at the peak
     std::vector<Corner> corners;        // one face's, reused
     std::vector<glm::vec3> positions;   // the same corners' positions
     std::vector<PolygonTriangle> cut;   // what triangulate_polygon made of them
