@@ -411,7 +411,8 @@ MOTOR_VECTOR_CLONES void transform_vertices(const FastMesh& m, const glm::mat4& 
         const float vx = sx * scale, vy = sy * scale;
         const int in_grid = (std::fabs(vx) < limit) & (std::fabs(vy) < limit) & (std::fabs(key) <= FLT_MAX) &
                             (std::fabs(iw) <= FLT_MAX);
-        const std::int32_t ix = grid_round(in_grid ? vx : 0.0f), iy = grid_round(in_grid ? vy : 0.0f);
+        const float sxc = in_grid ? vx : 0.0f, syc = in_grid ? vy : 0.0f;
+        const std::int32_t ix = grid_round(sxc), iy = grid_round(syc);
         const int on_grid = (ix < (1 << 23)) & (ix > -(1 << 23)) & (iy < (1 << 23)) & (iy > -(1 << 23));
         // How many of the fixed-point path's four conditions hold (finite; inside near and
         // far; on the float grid; the snapped position within ±2^23 grid units): fast_vertex
