@@ -26,7 +26,6 @@ std::vector<glm::vec4> transform_positions(const Mesh& mesh, const glm::mat4& mo
 template <class Shade>
 TriangleCounts draw_mesh(const Mesh& mesh, std::span<const glm::vec4> clip, ProjectionKind kind,
                          const Viewport& viewport, const RasterOptions& options, Shade&& shade) {
-    // [pipeline]
     EdgeBuffer edges;
     TriangleCounts counts;
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -37,7 +36,6 @@ TriangleCounts draw_mesh(const Mesh& mesh, std::span<const glm::vec4> clip, Proj
                                  [&](const Fragment& fragment) { shade(index, fragment); }));
     }
     return counts;
-    // [pipeline]
 }
 
 }  // namespace motor
