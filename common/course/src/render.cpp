@@ -104,8 +104,7 @@ void draw_object(const SceneObject& object, const ObjectInCamera& o, const Shadi
         std::array<glm::vec3, 3> normal{};              // Phong, per corner
         switch (options.shading) {
             case ShadingMode::flat:  // once per triangle: its centroid, its face normal
-                face = light_point(context, (position[0] + position[1] + position[2]) / 3.0f,
-                                   face_normal(position));
+                face = light_point(context, face_centroid(position), face_normal(position));
                 ++stats.vertices_lit;
                 break;
             case ShadingMode::gouraud:  // already lit per vertex; only looked up here

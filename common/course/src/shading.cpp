@@ -125,7 +125,7 @@ void draw_lit_mesh(const Mesh& mesh, const Material& material, const Lighting& l
         std::vector<glm::vec3> face_color(triangles.size());
         for (std::size_t t = 0; t < triangles.size(); ++t) {
             const auto& p = triangles[t].position;
-            face_color[t] = shade_point(context, (p[0] + p[1] + p[2]) / 3.0f, face_normal(p));
+            face_color[t] = shade_point(context, face_centroid(p), face_normal(p));
         }
         draw_with(mesh, clip, projection, options.raster, target,
                   [&](int t, const Fragment&) { return face_color[t]; });

@@ -575,14 +575,15 @@ void add_to_bins(Chunk& chunk, const DrawnTri& t, int band_rows) {
     for (int b = t.r0 / band_rows; b <= (t.r1 - 1) / band_rows; ++b) chunk.bins[static_cast<std::size_t>(b)].push_back(t);
 }
 
-/// The face lighting of flat shading, as draw_object() computes it.
+/// The face lighting of flat shading, as draw_object() computes it: light_point() at
+/// face_centroid() with face_normal() (normals.hpp).
 LitColor flat_face(const ShadingContext& context, const ObjectFrame& of, const FastMesh& m, int t) {
     std::array<glm::vec3, 3> position;
     for (std::size_t k = 0; k < 3; ++k) {
         const Vec4& p = of.camera[static_cast<std::size_t>(m.positions[static_cast<std::size_t>(t)][k])];
         position[k] = {p.x, p.y, p.z};
     }
-    return light_point_with(of.math, context, (position[0] + position[1] + position[2]) / 3.0f, face_normal(position));
+    return light_point_with(of.math, context, face_centroid(position), face_normal(position));
 }
 
 /// What a drawn triangle says of its corners: which triangle it is and, for Phong shading,

@@ -26,6 +26,11 @@ enum class NormalWeighting {
 /// (zero area, or a non-finite corner).
 glm::vec3 face_normal(const std::array<glm::vec3, 3>& p);
 
+/// The centroid of a triangle, (p0 + p1 + p2) / 3: where flat shading lights a face.
+inline glm::vec3 face_centroid(const std::array<glm::vec3, 3>& p) {
+    return (p[0] + p[1] + p[2]) / 3.0f;
+}
+
 /// One face normal per triangle of the mesh, in the order of Mesh::triangles.
 std::vector<glm::vec3> face_normals(const Mesh& mesh);
 

@@ -19,10 +19,16 @@
 ///   - Splits the rows into bands, bins the triangles to bands, and runs bands on all cores
 ///     (OpenMP); each pixel sees its triangles in mesh order, so the image does not depend
 ///     on the thread count.
-/// Everything else — vertex transforms, clipping, the perspective divide, snapping, the
-/// depth key, edge rules, the illumination model — is the plain path's arithmetic, operation
-/// for operation (the file is compiled with -ffp-contract=off so that no multiply-add is
-/// fused where the plain path has none).
+/// Everything else is the course's own functions, called, not copied: the model matrix, the
+/// normal matrix, glm's products, to_screen() (the divide, the viewport, the depth key),
+/// safe_normalize(), clipping, the planes of screen_plane(), face_normal() and
+/// face_centroid(), light_point() and the terms of illumination() (shading.hpp), which the
+/// vector loops call inline. Where the fixed-point path needs an integer form of a course
+/// rule (snapping: grid_round(); first centres: grid_first_centre(), both in raster.hpp),
+/// the course header states why the two are equal. The edge functions on the doubled grid
+/// (fast_render.cpp) are the integer form of walk_edge()'s rule, tested against it. The
+/// file is compiled with -ffp-contract=off, as the plain path (ISO C++, no extensions) is,
+/// so that no multiply-add is fused in one and not in the other.
 /// Options render() has that this renderer does not take (incremental edge stepping, no
 /// snapping) are drawn by render() itself. Triangles the fixed-point path cannot take (cut
 /// by the near or far plane, or with a corner at |x·2^bits| ≥ 2^23 on the sub-pixel grid:
