@@ -15,6 +15,7 @@
 #include "motor/assets.hpp"
 #include "motor/camera.hpp"
 #include "motor/cli.hpp"
+#include "motor/enum_names.hpp"
 #include "motor/framebuffer.hpp"
 #include "motor/image.hpp"
 #include "motor/mesh.hpp"
@@ -145,7 +146,7 @@ int main(int argc, char** argv) {
         const auto [width, height] = args.size("size", {scene.width, scene.height});
         const bool angle = args.choice("weighting", "area", {"area", "angle"}) == "angle";
         const int repeat = args.integer("repeat", 5, 1, 1000);
-        const bool cull = args.choice("cull", "back", {"back", "none"}) == "back";
+        const CullMode cull = *parse_enum<CullMode>(args.choice("cull", "back", enum_names<CullMode>()));
         args.finish();
         std::printf("chapter-06: %s from camera %d, %dx%d, both lights on\n", mesh_name.c_str(), camera,
                     width, height);
@@ -154,7 +155,7 @@ int main(int argc, char** argv) {
         Setup setup{load_obj(find_asset(mesh_name, assets)), report_camera(camera),
                     perspective_fov(scene.fovy_degrees, static_cast<float>(width) / static_cast<float>(height),
                                     scene.near, scene.far),
-                    width, height, repeat, cull ? CullMode::back : CullMode::none};
+                    width, height, repeat, cull};
         normalize_to_unit_radius(setup.mesh, scene.mesh_radius);
         report_stage("load + normalise", clock.ms(), std::to_string(setup.mesh.triangles.size()) + " triangles");
         clock.restart();

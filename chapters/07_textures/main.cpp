@@ -14,6 +14,7 @@
 #include "motor/assets.hpp"
 #include "motor/camera.hpp"
 #include "motor/cli.hpp"
+#include "motor/enum_names.hpp"
 #include "motor/framebuffer.hpp"
 #include "motor/mesh.hpp"
 #include "motor/normals.hpp"
@@ -152,8 +153,7 @@ int main(int argc, char** argv) {
         const std::string mesh_name = args.text("mesh", "meshes/bunny.obj");
         const std::string assets_out = args.text("write-assets", "");
         Sampler sampler;
-        sampler.filter = args.choice("filter", "bilinear", {"nearest", "bilinear"}) == "nearest"
-                             ? Filter::nearest : Filter::bilinear;
+        sampler.filter = *parse_enum<Filter>(args.choice("filter", "bilinear", enum_names<Filter>()));
         const int face_count = args.integer("faces", 72, 1, 1 << 24);
         args.finish();
 
