@@ -1233,6 +1233,9 @@ struct ShadeJob {
     MathMode math;  ///< the square roots and powers of the illumination model
 };
 
+/// Corner k of a triangle's corners stored xyz a corner.
+inline glm::vec3 corner(const float* xyz, int k) { return {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}; }
+
 /// Phong shading's inputs at `count` consecutive pixels of one run (one triangle), from
 /// the weights the scan stored there (`B*`: the run's first pixel in the frame's arrays):
 /// the perspective divide, then position and normal interpolated (interpolate()), into the
@@ -1247,21 +1250,16 @@ MOTOR_VECTOR_CLONES void interpolate_run(const float* __restrict P, const float*
     float* __restrict nx = s.nx.data() + at;
     float* __restrict ny = s.ny.data() + at;
     float* __restrict nz = s.nz.data() + at;
-    const float p0 = P[0], p1 = P[1], p2 = P[2], p3 = P[3], p4 = P[4], p5 = P[5], p6 = P[6], p7 = P[7], p8 = P[8];
-    const float n0 = N[0], n1 = N[1], n2 = N[2], n3 = N[3], n4 = N[4], n5 = N[5], n6 = N[6], n7 = N[7], n8 = N[8];
-#pragma omp simd
+    const std::array<glm::vec3, 3> position{corner(P, 0), corner(P, 1), corner(P, 2)};
+    const std::array<glm::vec3, 3> normal{corner(N, 0), corner(N, 1), corner(N, 2)};
+#pragma GCC ivdep
     for (int j = 0; j < count; ++j) {
-        float bx = Bx[j], by = By[j], bz = Bz[j];
-        if constexpr (Perspective) {
-            const float sum = bx + by + bz;
-            bx = bx / sum, by = by / sum, bz = bz / sum;
-        }
-        px[j] = (p0 * bx + p3 * by) + p6 * bz;
-        py[j] = (p1 * bx + p4 * by) + p7 * bz;
-        pz[j] = (p2 * bx + p5 * by) + p8 * bz;
-        nx[j] = (n0 * bx + n3 * by) + n6 * bz;
-        ny[j] = (n1 * bx + n4 * by) + n7 * bz;
-        nz[j] = (n2 * bx + n5 * by) + n8 * bz;
+        // stored_weights() and interpolate(), the course's blend.
+        const glm::vec3 b(Bx[j], By[j], Bz[j]);
+        const glm::vec3 bary = Perspective ? b / (b.x + b.y + b.z) : b;
+        const glm::vec3 p = interpolate(position, bary), n = interpolate(normal, bary);
+        px[j] = p.x, py[j] = p.y, pz[j] = p.z;
+        nx[j] = n.x, ny[j] = n.y, nz[j] = n.z;
     }
 }
 
@@ -1326,15 +1324,10 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int band, int y, 
                              albedo),
                     0.0f, 1.0f);
             } else {
-                // interpolate(): v0·b.x + v1·b.y + v2·b.z, component by component.
-                const glm::vec3 p((P[0] * bary.x + P[3] * bary.y) + P[6] * bary.z,
-                                  (P[1] * bary.x + P[4] * bary.y) + P[7] * bary.z,
-                                  (P[2] * bary.x + P[5] * bary.y) + P[8] * bary.z);
-                const glm::vec3 nrm((N[0] * bary.x + N[3] * bary.y) + N[6] * bary.z,
-                                    (N[1] * bary.x + N[4] * bary.y) + N[7] * bary.z,
-                                    (N[2] * bary.x + N[5] * bary.y) + N[8] * bary.z);
+                const glm::vec3 p = interpolate({corner(P, 0), corner(P, 1), corner(P, 2)}, bary);
+                const glm::vec3 nrm = interpolate({corner(N, 0), corner(N, 1), corner(N, 2)}, bary);
                 if constexpr (!Vector) {
-                    out[xs[i]] = glm::clamp(illumination<Math>(so.context.material, albedo, p, safe_normalize(nrm),
+                    out[xs[i]] = glm::clamp(illumination<Math>(so.context.material, albedo, p, Math::normalize(nrm),
                                                                so.context.ambient_light, so.context.lights,
                                                                so.context.specular),
                                             0.0f, 1.0f);

@@ -73,7 +73,7 @@ struct FastOptions {
     /// FastMath (fast_math.hpp), everywhere the model is evaluated. Phong shading with
     /// fast_pow keeps the vector loop (its normalisations are exact) but adds every
     /// highlight with approx_pow(), none left out; with fast it is illumination<FastMath>()
-    /// per pixel.
+    /// per pixel, the interpolated normal also renormalised by FastMath.
     MathMode math = MathMode::exact;
 };
 
