@@ -52,7 +52,8 @@ if(TARGET motor_fast)
   # Its loops vectorise only where sqrt() need not set errno and a select may compute both of
   # its sides (no trapping); neither changes a value. And no multiply-add may be fused where
   # render() has none, so that its images equal render()'s bit for bit on any CPU. `omp simd`
-  # marks the loops whose iterations are independent (also without OpenMP).
+  # (also without OpenMP) and `GCC ivdep` mark the loops whose iterations are independent;
+  # ivdep where the loop calls the course's terms, whose vectors omp simd keeps in memory.
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/fast/src/fast_render.cpp PROPERTIES
     COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off;-fopenmp-simd")
   # Chapter 08 offers --renderer fast only where the tree has it.

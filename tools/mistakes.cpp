@@ -534,10 +534,12 @@ Image phong_bunny(const Mesh& mesh, bool clamp) {
                   const glm::vec3 p = interpolate(c.position, f.bary), n = safe_normalize(interpolate(c.normal, f.bary));
                   glm::vec3 colour = phong_model(m, glm::vec3(1.0f), p, n, lighting.ambient, lights, SpecularModel::phong);
                   if (!clamp) {
-                      const glm::vec3 l = safe_normalize(lights[0].position - p), o = safe_normalize(-p);
-                      const float n_dot_l = glm::dot(n, l), o_dot_r = glm::dot(o, 2.0f * n_dot_l * n - l);
-                      const float right = n_dot_l > 0.0f ? std::pow(std::max(o_dot_r, 0.0f), m.shininess) : 0.0f;
-                      colour += m.specular * (std::pow(o_dot_r, m.shininess) - right);
+                      // The mistake adds cosine^ρ wherever the right model adds nothing: where the
+                      // cosine is negative (ρ = 32 is even, so it lights up) or the light is behind.
+                      const glm::vec3 l = light_direction(lights[0].position, p), o = view_direction(p);
+                      const float n_dot_l = glm::dot(n, l);
+                      const float cosine = specular_cosine(SpecularModel::phong, n, l, o, n_dot_l);
+                      if (!(n_dot_l > 0.0f && cosine > 0.0f)) colour += specular_term(m, lights[0].radiance, cosine);
                   }
                   fb.color[fb.index(f.x, f.y)] = colour;
               });

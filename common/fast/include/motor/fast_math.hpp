@@ -92,9 +92,4 @@ struct FastMath {
     static float pow(float x, float p) { return approx_pow(x, p); }
 };
 
-/// normalize() of the chosen MathMode (only MathMode::fast approximates it).
-inline glm::vec3 normalize_with(MathMode math, const glm::vec3& v) {
-    return math == MathMode::fast ? FastMath::normalize(v) : safe_normalize(v);
-}
-
 }  // namespace motor
