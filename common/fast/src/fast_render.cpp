@@ -762,6 +762,7 @@ MOTOR_VECTOR_CLONES void classify_triangles(const ObjectFrame::ScreenPoint* __re
         const std::int32_t all_fast = (screen[i0].fast + screen[i1].fast + screen[i2].fast) == 3 * fast_vertex;
         const std::int64_t area = std::int64_t(bx - ax) * (cy - ay) - std::int64_t(cx - ax) * (by - ay);
         const std::int32_t positive = area > 0, zero = area == 0;
+        // [fast_cull_small]
         // grid_first_centre() of the box's corners.
         const std::int32_t x_min = std::min(std::min(ax, bx), cx), x_max = std::max(std::max(ax, bx), cx);
         const std::int32_t y_min = std::min(std::min(ay, by), cy), y_max = std::max(std::max(ay, by), cy);
@@ -776,6 +777,7 @@ MOTOR_VECTOR_CLONES void classify_triangles(const ObjectFrame::ScreenPoint* __re
         k = (scene_cull & positive) ? scene_culled : k;
         k = zero ? degenerate_area : k;
         k = all_fast ? k : needs_slow_path;
+        // [fast_cull_small]
         out[i] = k;
         box_c0[i] = c0, box_c1[i] = c1, box_r0[i] = r0, box_r1[i] = r1;
         corner0[i] = i0, corner1[i] = i1, corner2[i] = i2;
@@ -1038,6 +1040,7 @@ inline glm::vec3 stored_weights(const FastFrameData& F, std::size_t at, bool per
 /// Half an ulp of a colour channel whose exponent field is `e`, over which a positive term
 /// changes nothing: the cosine below which κ_E·L·cos^ρ (powf's error and the product's
 /// rounding allowed for, 2^-20) stays under it.
+// [fast_negligible_cosine]
 float negligible_cosine(double ks_max, double rho, int e) {
     if (e >= 255 || !(ks_max > 0.0) || !std::isfinite(ks_max) || !(rho > 0.0) || !std::isfinite(rho)) return 0.0f;
     const double half_ulp = std::ldexp(1.0, e - 151);
@@ -1047,6 +1050,7 @@ float negligible_cosine(double ks_max, double rho, int e) {
     if (static_cast<double>(f) > t) f = std::nextafter(f, 0.0f);
     return f;
 }
+// [fast_negligible_cosine]
 
 /// The kernel of an object. `skip` false: no specular term is left out (every highlight is
 /// flagged for replay()), for powers other than std::pow, which negligible_cosine() assumes.
@@ -1157,6 +1161,7 @@ MOTOR_VECTOR_CLONES void phong_pass(const PhongKernel& K, int l0, int n, RowScra
             const glm::vec3 diffuse =
                 diffuse_term(material, albedo, glm::vec3(radiance[l][0], radiance[l][1], radiance[l][2]), n_dot_l);
             cr = lit ? cr + diffuse.x : cr, cg = lit ? cg + diffuse.y : cg, cb = lit ? cb + diffuse.z : cb;
+            // [fast_specular_flag]
             const float cosine = specular_cosine(model, nrm, dir, o, n_dot_l);
             const float mr = cr + off[l][0], mg = cg + off[l][1], mb = cb + off[l][2];
             float m = mg < mr ? mg : mr;
@@ -1167,6 +1172,7 @@ MOTOR_VECTOR_CLONES void phong_pass(const PhongKernel& K, int l0, int n, RowScra
             const float matters = cosine >= thr[l][e] ? 1.0f : 0.0f;
             const float highlight = (lit ? 1.0f : 0.0f) * view * (cosine > 0.0f ? 1.0f : 0.0f) * has_spec[l];
             flag = std::max(flag, matters * highlight);
+            // [fast_specular_flag]
             ndl_[static_cast<std::size_t>(l0 + l) * stride + static_cast<std::size_t>(i)] = n_dot_l;
             cs_[static_cast<std::size_t>(l0 + l) * stride + static_cast<std::size_t>(i)] = cosine;
         }
@@ -1200,15 +1206,18 @@ glm::vec3 replay(const PhongKernel& K, const RowScratch& s, int i, bool textured
         if (!(n_dot_l > 0.0f)) continue;
         color += diffuse_term(K.material, albedo, L.light.radiance, n_dot_l);
         if (!view || !L.has_spec) continue;
+        // [fast_replay]
         const float cosine = s.cs[l * stride + at];
         if (cosine > 0.0f && !specular_negligible(L, color, cosine)) {
             color += specular_term<Math>(K.material, L.light.radiance, cosine);
             ++powf_calls;
         }
+        // [fast_replay]
     }
     return color;
 }
 
+// [fast_specialise]
 template <bool Blinn, bool Tex>
 void phong_lights(const PhongKernel& K, int n, RowScratch& s) {
     const int count = static_cast<int>(K.lights.size());
@@ -1221,6 +1230,7 @@ void phong_lights(const PhongKernel& K, int n, RowScratch& s) {
     if (count - l == 2) phong_pass<2, Blinn, Tex, false, true>(K, l, n, s);
     else phong_pass<1, Blinn, Tex, false, true>(K, l, n, s);
 }
+// [fast_specialise]
 
 /// What shading a list of pixels needs besides the object.
 struct ShadeJob {
@@ -1530,6 +1540,7 @@ bool sphere_outside(const FastMesh& m, const glm::mat4& model_to_camera, const g
                                glm::dvec4(pc[0][1], pc[1][1], pc[2][1], pc[3][1]),
                                glm::dvec4(pc[0][2], pc[1][2], pc[2][2], pc[3][2]),
                                glm::dvec4(pc[0][3], pc[1][3], pc[2][3], pc[3][3])};
+    // [fast_cull_frustum]
     for (int axis = 0; axis < 3; ++axis)
         for (const double sign : {1.0, -1.0}) {
             const glm::dvec4 plane = row[3] + sign * row[axis];
@@ -1538,6 +1549,7 @@ bool sphere_outside(const FastMesh& m, const glm::mat4& model_to_camera, const g
             const double margin = radius * normal * 1.001 + 1e-5 * (std::fabs(plane.w) + normal * glm::length(glm::dvec3(c))) + 1e-12;
             if (distance < -margin) return true;
         }
+    // [fast_cull_frustum]
     return false;
 }
 
@@ -1547,6 +1559,7 @@ void check_camera(const Scene& scene, int camera) {
                                     std::to_string(scene.cameras.size()) + ")");
 }
 
+// [fast_bands]
 int choose_band_rows(const FastOptions& fast, int width, int height, int threads) {
     if (fast.band_rows > 0) return std::min(fast.band_rows, height);
     // Enough bands to balance the threads, each small enough that its depth, visibility
@@ -1555,6 +1568,7 @@ int choose_band_rows(const FastOptions& fast, int width, int height, int threads
     const int by_balance = std::max(4, height / (8 * threads));
     return std::min({by_cache, by_balance, 64, height});
 }
+// [fast_bands]
 
 /// Spans at least this long take depth_test_span().
 constexpr int long_span = 8;
@@ -1701,6 +1715,7 @@ void write_band_depth(const FastFrameData& F, int band, const RowScratch& s, Fra
 }
 
 /// Shades every band (in parallel) from the visibility buffer: reshade()'s pass.
+// [fast_reshade]
 void shade_bands(FastFrameData& F, const ShadeJob& job, const std::vector<ShadeObject>& objects,
                  const glm::vec3& background, Framebuffer& target, int threads, RenderStats& stats) {
     std::fill(F.band_pixels.begin(), F.band_pixels.end(), 0);
@@ -1720,6 +1735,7 @@ void shade_bands(FastFrameData& F, const ShadeJob& job, const std::vector<ShadeO
     }
     stats.fragments_shaded = stats.pixels_covered;
 }
+// [fast_reshade]
 
 }  // namespace
 
@@ -1832,6 +1848,7 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
             }
         }
         of.slow_vertices = slow;
+        // [fast_cull_back]
         // Back faces may go when the surface is closed and the eye is outside it: every
         // vertex in front of the near plane. The sign of a back face's screen area follows
         // the mesh's orientation and the handedness of model→camera.
@@ -1839,6 +1856,7 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
         of.cull_back = fast.cull_back_faces && m.closed && m.outward != 0 && slow == 0 && std::isfinite(det) &&
                        det != 0.0f;
         of.back_is_positive = (m.outward > 0) == (det > 0.0f);
+        // [fast_cull_back]
     }
     std::vector<ShadeObject> objects = shade_objects(scene, prepared, F, cam.world_to_camera, fast.math);
     if (options.shading == ShadingMode::gouraud) light_vertices(prepared, objects, F.objects, threads, stats.vertices_lit);
@@ -1877,6 +1895,7 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
     }
 
     F.counts.triangle_ms = stage.ms();
+    // [fast_visibility_buffer]
     // Bands: scan-convert, then shade each visible pixel once.
     const ShadeJob shade_job{&F, options.shading, options.specular, options.sampler, fast.specialise, F.perspective,
                              fast.math};
@@ -1906,6 +1925,7 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
             F.band_powf[static_cast<std::size_t>(band)] = powf_calls;
         }
     }
+    // [fast_visibility_buffer]
     for (int band = 0; band < F.bands; ++band) {
         stats.fragments += F.band_fragments[static_cast<std::size_t>(band)];
         F.counts.powf_calls += F.band_powf[static_cast<std::size_t>(band)];
