@@ -10,7 +10,9 @@ target_compile_definitions(motor_test_support PUBLIC
 motor_target_settings(motor_test_support)
 
 add_subdirectory(fuzz_regressions)
-add_subdirectory(report)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report)  # a starter copy has none (tools/make_starter.py)
+  add_subdirectory(report)
+endif()
 add_subdirectory(tools)  # starter copies and grading: the solution regions (label tools)
 
 # The suites of the renderers a starter copy leaves out (tools/make_starter.py): the fast

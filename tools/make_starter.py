@@ -63,6 +63,7 @@ LEFT_OUT = {
     "tests/stress/": "the stress suites, held against the reference renderer",
     "tests/gl/": "the OpenGL agreement test, held against the reference renderer",
     "tests/gui/": "the window's tests, which expect the fast renderer's re-shading",
+    "tests/report/": "the report's tests: the report names the fast and the reference renderer",
 }
 
 
