@@ -78,6 +78,7 @@ grade: configure
 
 # The pictures of the classic mistakes, into out/chapter-NN/mistake_*.png (the chapters' pages).
 mistakes: configure
+	@test -f tools/mistakes.cpp || { echo "make mistakes: this is a starter copy, which has no mistakes tool (it draws each mistake beside the right answer)"; exit 1; }
 	@cmake --build $(BUILD) -j$(JOBS) --target mistakes | grep -E "error|warning" || true
 	$(BUILD)/bin/mistakes $(ARGS)
 
@@ -99,6 +100,7 @@ starter-check: setup
 REPORT_DIR = $(BUILD)/report
 
 report: configure
+	@test -d common/fast || { echo "make report: this is a starter copy: the report shows the fast and the reference renderer, which it leaves out; read each chapter's text in chapters/NN_name/README.md"; exit 1; }
 	@tools/setup.sh --all
 	cmake --build $(BUILD) -j$(JOBS) --target $(CHAPTER_TARGETS) mistakes
 	@for c in $(CHAPTER_TARGETS); do echo "report: running $$c"; $(BUILD)/bin/$$c >/dev/null || exit 1; done
