@@ -58,7 +58,7 @@ std::set<Pixel> hit_set(const Counts& c, int w) {
 // with x + y = 4 are on the right edge of the upper-left triangle and the left edge of the
 // lower-right one, which gets them.
 TEST(FillRule, SquareSplitOnEitherDiagonal) {
-    test::points(5);
+    test::points(4);
     const Tri upper_right{glm::vec2(0, 0), glm::vec2(5, 0), glm::vec2(5, 5)};
     const Tri lower_left{glm::vec2(0, 0), glm::vec2(5, 5), glm::vec2(0, 5)};
     std::set<Pixel> x_ge_y, x_lt_y, sum_le_3, sum_ge_4;
@@ -216,7 +216,7 @@ TEST(FillRule, IncrementalSteppingIsStillWatertight) {
 // every step no pixel is hit twice and the pair covers exactly what the quad as a whole
 // covers under the rule (so nothing falls between them).
 TEST(FillRule, SharedEdgeSlidInSubpixelStepsNeverGapsOrDoubles) {
-    test::points(5);
+    test::points(4);
     const int w = 20, h = 20;
     const glm::vec2 a(2.1f, 1.3f), b(15.7f, 2.9f), c(13.2f, 16.6f), d(1.4f, 13.8f);
     int double_hits = 0, mismatches = 0;
@@ -276,7 +276,7 @@ TEST(FillRule, ReportTruncatingBufferDoubleHitsTheSharedEdge) {
 // About a third have corners on the half-pixel grid, so centres land exactly on edges and
 // corners; a third are slivers; 100 are large, on a 400×400 device.
 TEST(FillRule, RandomTrianglesMatchExactOracle) {
-    test::points(6);
+    test::points(4);
     std::mt19937 rng(2022);
     int ties = 0, compared = 0, differing = 0, empty = 0;
     for (int i = 0; i < 1600; ++i) {

@@ -114,15 +114,18 @@ struct DrawnTri {
     float corner_p[9], corner_n[9];
     float inv_w[3];           ///< its corners' 1/w
     float zdx_f;              ///< the depth's step per pixel, as the scan loop steps it
-    double zb, zdx, zdy;      ///< depth plane, relative to the first vertex
+    ScreenPlane z;            ///< depth plane (raster.hpp's depth_plane()), from the first vertex
 };
 
-/// The perspective-correct weights of a triangle on the screen, exactly as scan_triangle()
-/// sets them up: one plane a corner, based at the first (snapped) vertex.
+/// The weights of a triangle on the screen: raster.hpp's weight_planes(), as scan_triangle()
+/// sets them up, one plane a channel, based at the first (snapped) vertex.
 struct WeightPlanes {
     double p0x, p0y;
-    double wb[3], wdx[3], wdy[3];
+    std::array<ScreenPlane, 3> w;
     float bdx[3];  ///< the weights' float step per pixel
+
+    /// The three channels at (rx, ry) from the first vertex, as scan_triangle() starts a span.
+    glm::vec3 at(double rx, double ry) const { return glm::vec3(w[0].at(rx, ry), w[1].at(rx, ry), w[2].at(rx, ry)); }
 };
 
 /// A triangle (or a piece of a clipped one) the fixed-point path cannot take, set up by the
@@ -440,34 +443,14 @@ void transform_normals(const FastMesh& m, const glm::mat3& normal_to_camera, std
 
 // ---- the triangle stage -------------------------------------------------------------------
 
-/// scan_triangle()'s depth plane, the same operations in the same order.
-ScreenPlane depth_plane(const std::array<glm::vec2, 3>& p, const std::array<float, 3>& depth, double area) {
-    const glm::dvec2 p0(p[0]);
-    const glm::dvec2 e1 = glm::dvec2(p[1]) - p0, e2 = glm::dvec2(p[2]) - p0;
-    const double inv_area = 1.0 / area;
-    return screen_plane(depth[0], depth[1], depth[2], e1, e2, inv_area);
-}
-
-/// scan_triangle()'s weight planes, the same operations in the same order: each corner's
-/// weights on the original triangle, times its 1/w for perspective-correct weights.
-WeightPlanes weight_planes(const std::array<glm::vec2, 3>& p, const std::array<float, 3>& inv_w,
-                           const std::array<glm::vec3, 3>& corner_bary, bool perspective, double area) {
-    std::array<glm::dvec3, 3> weight;
-    for (std::size_t k = 0; k < 3; ++k)
-        weight[k] = glm::dvec3(corner_bary[k]) * (perspective ? double(inv_w[k]) : 1.0);
-    const glm::dvec2 p0(p[0]);
-    const glm::dvec2 e1 = glm::dvec2(p[1]) - p0, e2 = glm::dvec2(p[2]) - p0;
-    const double inv_area = 1.0 / area;
+/// raster.hpp's weight_planes(), kept with the first corner and the float steps.
+WeightPlanes planes_from(const std::array<glm::vec2, 3>& p, const std::array<float, 3>& inv_w,
+                         const std::array<glm::vec3, 3>& corner_bary, bool perspective, double area) {
     WeightPlanes w;
-    w.p0x = p0.x;
-    w.p0y = p0.y;
-    for (int c = 0; c < 3; ++c) {
-        const ScreenPlane plane = screen_plane(weight[0][c], weight[1][c], weight[2][c], e1, e2, inv_area);
-        w.wb[c] = plane.base;
-        w.wdx[c] = plane.dx;
-        w.wdy[c] = plane.dy;
-        w.bdx[c] = static_cast<float>(plane.dx);
-    }
+    w.p0x = p[0].x;
+    w.p0y = p[0].y;
+    w.w = weight_planes(p, inv_w, corner_bary, perspective, area);
+    for (int c = 0; c < 3; ++c) w.bdx[c] = static_cast<float>(w.w[static_cast<std::size_t>(c)].dx);
     return w;
 }
 
@@ -493,8 +476,8 @@ WeightPlanes planes_of(const DrawnTri& t, const Chunk& chunk, int bits, bool per
     const float scale = static_cast<float>(1 << bits);
     // The area in pixels², as signed_double_area() gives it: exact, a power-of-two rescaling.
     const double area = static_cast<double>(grid_area(t.x, t.y)) / (double(scale) * double(scale));
-    return weight_planes(grid_corners(t.x, t.y, scale), {t.inv_w[0], t.inv_w[1], t.inv_w[2]},
-                         {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)}, perspective, area);
+    return planes_from(grid_corners(t.x, t.y, scale), {t.inv_w[0], t.inv_w[1], t.inv_w[2]},
+                       {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)}, perspective, area);
 }
 
 /// The first (snapped) vertex of a drawn triangle, where its planes are based.
@@ -507,37 +490,18 @@ glm::dvec2 first_corner(const DrawnTri& t, const Chunk& chunk, int bits) {
     return {static_cast<double>(t.x[0]) * inv, static_cast<double>(t.y[0]) * inv};
 }
 
-/// The three edge functions of a triangle on the doubled grid, where pixel centres are
-/// integers: g_e ≥ 0 exactly when the centre is inside edge e by scan_triangle()'s rule
-/// (walk_edge() divides the same integers). A centre on a left edge is in, on a right edge
-/// out; a horizontal edge gives no condition (the row range decides). Stepped per column
-/// (ga) and per row (gb), exactly, in 64-bit integers (|g| < 2^51 on the fixed-point grid).
+/// The three edge functions of a triangle, raster.hpp's grid_edge(): g_e ≥ 0 exactly when
+/// the centre is inside edge e by the scan's top-left rule (fill_rule_value(), which says why
+/// it is walk_edge()'s), stepped per column (ga) and per row (gb), exactly, in 64 bits.
 struct EdgeFunctions {
     std::int64_t g[3], ga[3], gb[3];
 
     /// The functions at the centre of pixel (column, row).
     EdgeFunctions(const std::int32_t (&x)[3], const std::int32_t (&y)[3], bool clockwise, int bits, int column,
                   int row) {
-        const std::int64_t S = std::int64_t(1) << bits;
-        const std::int64_t cx = (2 * std::int64_t(column) + 1) * S, cy = (2 * std::int64_t(row) + 1) * S;
         for (int e = 0; e < 3; ++e) {
-            std::int64_t ax = x[e], ay = y[e], bx = x[(e + 1) % 3], by = y[(e + 1) % 3];
-            if (ay == by) {
-                g[e] = 0, ga[e] = 0, gb[e] = 0;
-                continue;
-            }
-            // Walked from its top vertex, as walk_edge() does; it bounds the right side of a
-            // triangle that runs clockwise when it goes down, the left side otherwise.
-            const bool goes_down = by > ay;
-            const bool right = goes_down == clockwise;
-            if (!goes_down) std::swap(ax, bx), std::swap(ay, by);
-            const std::int64_t dx = bx - ax, dy = by - ay;
-            const std::int64_t f = (cx - 2 * ax) * dy - (cy - 2 * ay) * dx;  // > 0: right of the edge
-            if (right) {  // inside: strictly left of it, f < 0, i.e. −f − 1 ≥ 0
-                g[e] = -f - 1, ga[e] = -2 * S * dy, gb[e] = 2 * S * dx;
-            } else {  // inside: on it or right of it, f ≥ 0
-                g[e] = f, ga[e] = 2 * S * dy, gb[e] = -2 * S * dx;
-            }
+            const GridEdge edge = grid_edge(x[e], y[e], x[(e + 1) % 3], y[(e + 1) % 3], clockwise, bits, column, row);
+            g[e] = edge.value, ga[e] = edge.step_x, gb[e] = edge.step_y;
         }
     }
     /// True when the centre k columns to the right is inside.
@@ -639,9 +603,8 @@ void slow_triangle(const TriangleJob& job, int object, int t, Chunk& chunk, Edge
         const double a = setup.area;
         DrawnTri d;
         set_corners(fm, of, job.options.shading == ShadingMode::phong, object, t, d);
-        const ScreenPlane z = depth_plane(p, {v[0].depth, v[1].depth, v[2].depth}, a);
-        d.zb = z.base, d.zdx = z.dx, d.zdy = z.dy;
-        d.zdx_f = static_cast<float>(z.dx);
+        d.z = depth_plane(p, {v[0].depth, v[1].depth, v[2].depth}, a);
+        d.zdx_f = static_cast<float>(d.z.dx);
         d.r0 = edges.y_begin, d.r1 = edges.y_end;
         d.c0 = 0, d.c1 = job.width;
         d.x[0] = d.x[1] = d.x[2] = d.y[0] = d.y[1] = d.y[2] = 0;
@@ -651,7 +614,7 @@ void slow_triangle(const TriangleJob& job, int object, int t, Chunk& chunk, Edge
         d.inv_w[0] = v[0].inv_w, d.inv_w[1] = v[1].inv_w, d.inv_w[2] = v[2].inv_w;
         d.how = static_cast<std::int32_t>(chunk.slow.size());
         SlowTri& slow = chunk.slow.emplace_back();
-        slow.planes = weight_planes(p, {v[0].inv_w, v[1].inv_w, v[2].inv_w}, bary, job.perspective, a);
+        slow.planes = planes_from(p, {v[0].inv_w, v[1].inv_w, v[2].inv_w}, bary, job.perspective, a);
         slow.spans = static_cast<std::int32_t>(chunk.spans.size());
         for (int y = edges.y_begin; y < edges.y_end; ++y) {
             const Span span = row_span(edges, y, job.width);
@@ -691,10 +654,11 @@ struct ClassifiedBlock {
     const std::int32_t sign = goes_down * 2 - 1;
     const std::int32_t left = goes_down == clockwise ? 0 : 1;  // inside: f ≥ 0 on a left edge, f < 0 on a right one
     const std::int32_t tx = 2 * ax, ty = 2 * ay;
-    const std::int32_t f00 = sign * ((px0 - tx) * dy - (py0 - ty) * dx);
-    const std::int32_t f10 = sign * ((px1 - tx) * dy - (py0 - ty) * dx);
-    const std::int32_t f01 = sign * ((px0 - tx) * dy - (py1 - ty) * dx);
-    const std::int32_t f11 = sign * ((px1 - tx) * dy - (py1 - ty) * dx);
+    // raster.hpp's edge_function() in 32 bits (small_box_mask() says why they suffice).
+    const std::int32_t f00 = sign * edge_function(px0 - tx, py0 - ty, dx, dy);
+    const std::int32_t f10 = sign * edge_function(px1 - tx, py0 - ty, dx, dy);
+    const std::int32_t f01 = sign * edge_function(px0 - tx, py1 - ty, dx, dy);
+    const std::int32_t f11 = sign * edge_function(px1 - tx, py1 - ty, dx, dy);
     in00 &= horizontal | ((f00 >= 0 ? 1 : 0) == left ? 1 : 0);
     in10 &= horizontal | ((f10 >= 0 ? 1 : 0) == left ? 1 : 0);
     in01 &= horizontal | ((f01 >= 0 ? 1 : 0) == left ? 1 : 0);
@@ -705,10 +669,10 @@ struct ClassifiedBlock {
 /// (columns [c0, c0 + columns), rows [r0, r0 + rows)) and which spans less than 2^12 grid
 /// units each way (16 pixels at 8 sub-pixel bits), or −1 for any other: covered_centres()
 /// without its branches, so that the cull pass computes it for a whole block at once. For an
-/// edge from a to b, with f = (c − 2a) × (b − a) at the centre c on the doubled grid,
-/// walk_edge()'s rule is: walked downwards (or flipped, which negates f), a centre is inside
-/// a right edge when f < 0 and inside a left edge when f ≥ 0; a horizontal edge holds every
-/// centre. With those extents and at most 10 sub-pixel bits, |c − 2a| < 2^14 and
+/// edge from a to b, with f = edge_function(c − 2a, b − a) at the centre c on the doubled
+/// grid, raster.hpp's fill_rule_value() is: walked downwards (or flipped, which negates f), a
+/// centre is inside a right edge when f < 0 and inside a left edge when f ≥ 0; a horizontal
+/// edge holds every centre. With those extents and at most 10 sub-pixel bits, |c − 2a| < 2^14 and
 /// |b − a| < 2^12, so f fits in 32 bits; any other triangle is computed on zeros.
 [[gnu::always_inline]] inline std::int32_t small_box_mask(std::int32_t ax, std::int32_t ay, std::int32_t bx, std::int32_t by,
                                    std::int32_t cx, std::int32_t cy, std::int32_t c0, std::int32_t columns,
@@ -753,7 +717,6 @@ MOTOR_VECTOR_CLONES void classify_triangles(const ObjectFrame::ScreenPoint* __re
     std::int32_t* __restrict corner0 = block.i0.data();
     std::int32_t* __restrict corner1 = block.i1.data();
     std::int32_t* __restrict corner2 = block.i2.data();
-    const std::int32_t S = 1 << bits, shift = bits + 1;
 #pragma omp simd
     for (int i = 0; i < n; ++i) {
         const int i0 = corners[i][0], i1 = corners[i][1], i2 = corners[i][2];
@@ -763,13 +726,13 @@ MOTOR_VECTOR_CLONES void classify_triangles(const ObjectFrame::ScreenPoint* __re
         const std::int64_t area = std::int64_t(bx - ax) * (cy - ay) - std::int64_t(cx - ax) * (by - ay);
         const std::int32_t positive = area > 0, zero = area == 0;
         // [fast_cull_small]
-        // grid_first_centre() of the box's corners.
+        // grid_first_centre() of the box's corners, in 32 bits (|g| < 2^23 on this path).
         const std::int32_t x_min = std::min(std::min(ax, bx), cx), x_max = std::max(std::max(ax, bx), cx);
         const std::int32_t y_min = std::min(std::min(ay, by), cy), y_max = std::max(std::max(ay, by), cy);
-        const std::int32_t c0 = std::clamp((2 * x_min + S - 1) >> shift, 0, width);
-        const std::int32_t c1 = std::clamp((2 * x_max + S - 1) >> shift, 0, width);
-        const std::int32_t r0 = std::clamp((2 * y_min + S - 1) >> shift, 0, height);
-        const std::int32_t r1 = std::clamp((2 * y_max + S - 1) >> shift, 0, height);
+        const std::int32_t c0 = std::clamp(grid_first_centre_unclamped(x_min, bits), 0, width);
+        const std::int32_t c1 = std::clamp(grid_first_centre_unclamped(x_max, bits), 0, width);
+        const std::int32_t r0 = std::clamp(grid_first_centre_unclamped(y_min, bits), 0, height);
+        const std::int32_t r1 = std::clamp(grid_first_centre_unclamped(y_max, bits), 0, height);
         const std::int32_t empty = (c0 >= c1) | (r0 >= r1);
         std::int32_t k = survives;
         k = (cull_small & empty) ? box_empty : k;
@@ -851,10 +814,8 @@ void setup_triangle(const TriangleJob& job, const ObjectFrame& of, const FastMes
     for (std::size_t k = 0; k < 3; ++k)
         d.inv_w[k] = perspective_depth ? depth[k] : of.inv_w[static_cast<std::size_t>(ix[k])];
     // The area in pixels², as signed_double_area() gives it: exact, a power-of-two rescaling.
-    const ScreenPlane z = depth_plane(grid_corners(xs, ys, scale), depth,
-                                      static_cast<double>(area) / (double(scale) * double(scale)));
-    d.zb = z.base, d.zdx = z.dx, d.zdy = z.dy;
-    d.zdx_f = static_cast<float>(z.dx);
+    d.z = depth_plane(grid_corners(xs, ys, scale), depth, static_cast<double>(area) / (double(scale) * double(scale)));
+    d.zdx_f = static_cast<float>(d.z.dx);
     d.c0 = c0, d.c1 = std::max(c0, c1);
     d.r0 = r0, d.r1 = std::max(r0, r1);
     d.how = how;
@@ -969,9 +930,9 @@ void triangle_stage(const TriangleJob& job, Chunk& chunk) {
 // ---- scan conversion -------------------------------------------------------------------------
 
 /// Calls span(y, x_begin, x_end) for each row of [y_begin, y_end) where the triangle covers
-/// pixel centres: the pixels scan_triangle() would produce, by edge functions on the doubled
-/// grid (the same integers walk_edge() divides), with its top-left rule — a centre on a left
-/// edge is in, on a right edge out; rows from ceil(y_min − ½) to ceil(y_max − ½).
+/// pixel centres: the pixels scan_triangle() would produce, by raster.hpp's grid_edge() (the
+/// edge functions with the top-left rule, fill_rule_value()) within the box's rows and
+/// columns (grid_first_centre()); a long row solves value + k·step_x ≥ 0 for k instead.
 template <class SpanFn>
 inline void for_each_span(const DrawnTri& t, const Chunk& chunk, int bits, int y_begin, int y_end,
                           SpanFn&& span) {
@@ -1031,7 +992,9 @@ inline void for_each_span(const DrawnTri& t, const Chunk& chunk, int bits, int y
 
 /// The weights of the triangle seen at pixel `at` of the frame, as scan_triangle() hands
 /// them to its fragment: stepped from the span's start (stored by the scan), then divided
-/// by their sum for perspective-correct weights.
+/// by their sum for perspective-correct weights: raster.hpp's fragment_weights(), written
+/// out, because calling it changed GCC's inlining in the shading loops (callgrind: 1.9 M more
+/// instructions in shade_list over 3 frames of the 69k bunny).
 inline glm::vec3 stored_weights(const FastFrameData& F, std::size_t at, bool perspective) {
     const glm::vec3 b(F.bx[at], F.by[at], F.bz[at]);
     return perspective ? b / (b.x + b.y + b.z) : b;
@@ -1652,13 +1615,11 @@ void raster_band(FastFrameData& F, int band, Framebuffer& target, bool forward, 
                 clear_reached(d, v, row_lo[y], row_hi[y], xs, xe);
                 // scan_triangle(): the depth at the span's first centre in double, then float steps.
                 const double ry = y + 0.5 - p0.y, rx = xs + 0.5 - p0.x;
-                const float z0 = static_cast<float>(t.zb + t.zdx * rx + t.zdy * ry);
+                const float z0 = static_cast<float>(t.z.at(rx, ry));
                 if (!forward && xe - xs >= long_span) {
                     // A long span: the depth test and the weights in one vector loop.
                     if (!have_planes) w = planes_of(t, chunk, F.bits, F.perspective), have_planes = true;
-                    const glm::vec3 b0(w.wb[0] + w.wdx[0] * rx + w.wdy[0] * ry,
-                                       w.wb[1] + w.wdx[1] * rx + w.wdy[1] * ry,
-                                       w.wb[2] + w.wdx[2] * rx + w.wdy[2] * ry);
+                    const glm::vec3 b0 = w.at(rx, ry);
                     const std::size_t at = row + static_cast<std::size_t>(xs);
                     depth_test_span(d + xs, v + xs, bxs + at, bys + at, bzs + at, xe - xs, z0, t.zdx_f, id, b0, w.bdx);
                     return;
@@ -1676,8 +1637,7 @@ void raster_band(FastFrameData& F, int band, Framebuffer& target, bool forward, 
                 if (!have_planes) w = planes_of(t, chunk, F.bits, F.perspective), have_planes = true;
                 // scan_triangle()'s weights: the planes at the span's first centre in double,
                 // then float steps; stored where the span won.
-                const glm::vec3 b0(w.wb[0] + w.wdx[0] * rx + w.wdy[0] * ry, w.wb[1] + w.wdx[1] * rx + w.wdy[1] * ry,
-                                   w.wb[2] + w.wdx[2] * rx + w.wdy[2] * ry);
+                const glm::vec3 b0 = w.at(rx, ry);
                 int n = 0;
                 for (int x = first; x < xe; ++x) {
                     if (v[x] != id) continue;

@@ -115,12 +115,83 @@ inline std::int32_t grid_round(float scaled) {
     return t + (fraction >= 0.5f) - (fraction <= -0.5f);
 }
 
+/// ceil(g / 2^bits − ½) for a grid coordinate g, unclamped, in the integer type `Int`: the
+/// first pixel whose centre (2i + 1)·2^bits on the doubled grid is at or beyond 2g. On the
+/// doubled grid the centre test 2^(bits+1)·i ≥ 2g − 2^bits is a floor division by a power of
+/// two, which the arithmetic shift is (rounding towards −∞, for negative g too). `Int` may
+/// be 32 bits, as a vector loop wants, when |g| < 2^23 and bits ≤ 16 (2g + 2^bits < 2^25).
+template <class Int>
+constexpr Int grid_first_centre_unclamped(Int g, int bits) {
+    return (2 * g + (Int(1) << bits) - 1) >> (bits + 1);
+}
+
 /// first_centre_at_or_after(g / 2^bits, lo, hi) in integers, for a grid coordinate g:
 /// ceil(g / 2^bits − ½), clamped. Equal to the float version for |g| < 2^23, where
 /// g / 2^bits − ½ is exact in float.
 inline int grid_first_centre(std::int32_t g, int bits, int lo, int hi) {
-    const std::int64_t c = (2 * std::int64_t(g) + (std::int64_t(1) << bits) - 1) >> (bits + 1);
+    const std::int64_t c = grid_first_centre_unclamped<std::int64_t>(g, bits);
     return static_cast<int>(std::clamp<std::int64_t>(c, lo, hi));
+}
+
+/// The centre of pixel i (a column or a row) on the doubled grid of `bits` sub-pixel bits,
+/// where centres and twice the snapped vertices are both integers: (2i + 1)·2^bits.
+constexpr std::int64_t grid_centre(int i, int bits) {
+    return (2 * std::int64_t(i) + 1) * (std::int64_t(1) << bits);
+}
+
+/// The edge function of a snapped edge walked downward, from a to a + (dx, dy) with dy > 0
+/// (grid units), at the point (px, py) of the doubled grid, given relative to 2a:
+/// f = px·dy − py·dx, positive right of the edge. `Int` is the caller's width: 64 bits hold
+/// any edge on the fixed-point grid; 32 bits hold a small triangle (see the fast renderer).
+template <class Int>
+constexpr Int edge_function(Int px, Int py, Int dx, Int dy) {
+    return px * dy - py * dx;
+}
+
+/// The top-left rule, stated on the edge function: a centre exactly on an edge (f = 0) is
+/// inside a left edge and outside a right one. So a centre is inside a left edge when
+/// f ≥ 0 and inside a right edge when f < 0, i.e. when −f − 1 ≥ 0 (integers): both sides
+/// become one test, value ≥ 0.
+///
+/// Why this is walk_edge()'s rule (EdgeStepping::direct): there, in doubled grid units, the
+/// first pixel of a row is the least i with (2i + 1)·S·dY ≥ X_a·dY + (Y_c − Y_a)·dX
+/// (S = 2^bits, the row's centre Y_c, the edge from a downward by (dX, dY), dY > 0). Moved to
+/// one side, that is edge_function(X_c − X_a, Y_c − Y_a, dX, dY) ≥ 0 at the centre X_c of
+/// pixel i: twice grid_edge()'s f, whose edge is in grid units, so of the same sign. Since f
+/// grows with i (by 2S·dy a column), the pixels at or right of the left edge's first pixel
+/// are those with f ≥ 0 and the pixels left of the right edge's first pixel (its span's end)
+/// those with f < 0. A horizontal edge crosses no centre line: the rows decide.
+constexpr std::int64_t fill_rule_value(std::int64_t f, bool right_edge) {
+    return right_edge ? -f - 1 : f;
+}
+
+/// One edge of a triangle on the grid as an edge function with the fill rule applied
+/// (fill_rule_value()): `value` ≥ 0 exactly when the centre it is evaluated at is inside
+/// this edge, stepped exactly by `step_x` per column and `step_y` per row. Zero everywhere
+/// for a horizontal edge.
+struct GridEdge {
+    std::int64_t value = 0;   ///< at the centre it was set up for
+    std::int64_t step_x = 0;  ///< change one column to the right
+    std::int64_t step_y = 0;  ///< change one row down
+};
+
+/// The edge from grid corner a to grid corner b of a triangle that runs clockwise on the
+/// screen (or not), at the centre of pixel (column, row). The edge is walked from its top
+/// vertex, as walk_edge() walks it: going down, it bounds the right side of a clockwise
+/// triangle and the left side of a counter-clockwise one. Exact in 64 bits for corners
+/// within ±2^23 grid units and centres within the device (|value| < 2^51).
+constexpr GridEdge grid_edge(std::int32_t ax, std::int32_t ay, std::int32_t bx, std::int32_t by,
+                             bool clockwise, int bits, int column, int row) {
+    if (ay == by) return {};
+    const bool goes_down = by > ay;
+    const bool right = goes_down == clockwise;
+    std::int64_t tx = ax, ty = ay, dx = std::int64_t(bx) - ax, dy = std::int64_t(by) - ay;
+    if (!goes_down) tx = bx, ty = by, dx = -dx, dy = -dy;
+    const std::int64_t f = edge_function(grid_centre(column, bits) - 2 * tx, grid_centre(row, bits) - 2 * ty, dx, dy);
+    const std::int64_t step = std::int64_t(2) << bits;  // one pixel on the doubled grid
+    // −f − 1 steps as −f.
+    const std::int64_t sign = right ? -1 : 1;
+    return {fill_rule_value(f, right), sign * step * dy, -sign * step * dx};
 }
 
 /// Twice the signed area of a clipped polygon (a fan of `count` corners) on the device,
@@ -175,6 +246,9 @@ struct ScreenPlane {
     double base = 0;  ///< value at the triangle's first vertex
     double dx = 0;    ///< change per pixel to the right
     double dy = 0;    ///< change per row downward
+
+    /// The value at (rx, ry) from the first vertex, in double (as each row's start is found).
+    double at(double rx, double ry) const { return base + dx * rx + dy * ry; }
 };
 
 /// The plane through values a0, a1, a2 at the corners of a triangle, given its edge
@@ -183,6 +257,41 @@ inline ScreenPlane screen_plane(double a0, double a1, double a2, glm::dvec2 e1, 
                                 double inv_area) {
     const double d1 = a1 - a0, d2 = a2 - a0;
     return {a0, (d1 * e2.y - d2 * e1.y) * inv_area, (d2 * e1.x - d1 * e2.x) * inv_area};
+}
+
+/// The plane of the depth key (1/z for a perspective view, larger = nearer) over a triangle
+/// whose snapped corners are `p` and twice whose signed area there is `area`: the key is
+/// affine on the screen, so three corner values fix it.
+inline ScreenPlane depth_plane(const std::array<glm::vec2, 3>& p, const std::array<float, 3>& depth, double area) {
+    const glm::dvec2 p0(p[0]);
+    const glm::dvec2 e1 = glm::dvec2(p[1]) - p0, e2 = glm::dvec2(p[2]) - p0;
+    return screen_plane(depth[0], depth[1], depth[2], e1, e2, 1.0 / area);
+}
+
+/// The planes of the three weight channels over the same triangle: corner k carries its
+/// weights on the original triangle, `corner_bary[k]`, and for perspective-correct weights
+/// these are pre-multiplied by its 1/w, `inv_w[k]`. The sum of the three interpolated
+/// channels is then the interpolated 1/w, which fragment_weights() divides out.
+inline std::array<ScreenPlane, 3> weight_planes(const std::array<glm::vec2, 3>& p,
+                                                const std::array<float, 3>& inv_w,
+                                                const std::array<glm::vec3, 3>& corner_bary, bool perspective,
+                                                double area) {
+    std::array<glm::dvec3, 3> weight;
+    for (std::size_t k = 0; k < 3; ++k)
+        weight[k] = glm::dvec3(corner_bary[k]) * (perspective ? double(inv_w[k]) : 1.0);
+    const glm::dvec2 p0(p[0]);
+    const glm::dvec2 e1 = glm::dvec2(p[1]) - p0, e2 = glm::dvec2(p[2]) - p0;
+    const double inv_area = 1.0 / area;
+    std::array<ScreenPlane, 3> w;
+    for (int c = 0; c < 3; ++c)
+        w[c] = screen_plane(weight[0][c], weight[1][c], weight[2][c], e1, e2, inv_area);
+    return w;
+}
+
+/// A fragment's weights from the three interpolated channels: divided by their sum (the
+/// interpolated 1/w) when perspective-correct, as they are otherwise.
+inline glm::vec3 fragment_weights(glm::vec3 b, bool perspective) {
+    return perspective ? b / (b.x + b.y + b.z) : b;
 }
 
 /// A triangle on the device made ready for its spans: its corners on the sub-pixel grid
@@ -229,20 +338,13 @@ void scan_triangle(const std::array<ScreenVertex, 3>& v, const std::array<glm::v
     const std::array<glm::vec2, 3>& p = setup.p;
     const double area = setup.area;
 
-    // Interpolated channels: the depth key, and the barycentric weights. For perspective-
-    // correct weights each corner's weights are pre-multiplied by its 1/w; the sum of the
-    // three interpolated channels is then the interpolated 1/w, which divides them out.
+    // Interpolated channels: the depth key, and the barycentric weights (perspective-
+    // correct: pre-multiplied by each corner's 1/w, divided out per pixel).
     const bool perspective = options.interpolation == Interpolation::perspective;
-    std::array<glm::dvec3, 3> weight;
-    for (int k = 0; k < 3; ++k)
-        weight[k] = glm::dvec3(corner_bary[k]) * (perspective ? double(v[k].inv_w) : 1.0);
     const glm::dvec2 p0(p[0]);
-    const glm::dvec2 e1 = glm::dvec2(p[1]) - p0, e2 = glm::dvec2(p[2]) - p0;
-    const double inv_area = 1.0 / area;
-    const ScreenPlane depth = screen_plane(v[0].depth, v[1].depth, v[2].depth, e1, e2, inv_area);
-    std::array<ScreenPlane, 3> w;
-    for (int c = 0; c < 3; ++c)
-        w[c] = screen_plane(weight[0][c], weight[1][c], weight[2][c], e1, e2, inv_area);
+    const ScreenPlane depth = depth_plane(p, {v[0].depth, v[1].depth, v[2].depth}, area);
+    const std::array<ScreenPlane, 3> w =
+        weight_planes(p, {v[0].inv_w, v[1].inv_w, v[2].inv_w}, corner_bary, perspective, area);
     const float depth_dx = static_cast<float>(depth.dx);
     const glm::vec3 b_dx(w[0].dx, w[1].dx, w[2].dx);
 
@@ -254,10 +356,8 @@ void scan_triangle(const std::array<ScreenVertex, 3>& v, const std::array<glm::v
         // and each pixel from the row start plus k steps: no error carries from pixel to
         // pixel or from row to row.
         const double rx = span.x_begin + 0.5 - p0.x, ry = y + 0.5 - p0.y;
-        const float z0 = static_cast<float>(depth.base + depth.dx * rx + depth.dy * ry);
-        const glm::vec3 b0(w[0].base + w[0].dx * rx + w[0].dy * ry,
-                           w[1].base + w[1].dx * rx + w[1].dy * ry,
-                           w[2].base + w[2].dx * rx + w[2].dy * ry);
+        const float z0 = static_cast<float>(depth.at(rx, ry));
+        const glm::vec3 b0(w[0].at(rx, ry), w[1].at(rx, ry), w[2].at(rx, ry));
         Fragment f;
         f.y = y;
         for (int x = span.x_begin; x < span.x_end; ++x) {
@@ -265,7 +365,7 @@ void scan_triangle(const std::array<ScreenVertex, 3>& v, const std::array<glm::v
             f.x = x;
             f.depth = z0 + depth_dx * k;
             const glm::vec3 b = b0 + b_dx * k;
-            f.bary = perspective ? b / (b.x + b.y + b.z) : b;
+            f.bary = fragment_weights(b, perspective);
             shade(static_cast<const Fragment&>(f));
         }
     }

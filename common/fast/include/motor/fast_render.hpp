@@ -23,10 +23,13 @@
 /// normal matrix, glm's products, to_screen() (the divide, the viewport, the depth key),
 /// safe_normalize(), clipping, the planes of screen_plane(), face_normal() and
 /// face_centroid(), light_point() and the terms of illumination() (shading.hpp), which the
-/// vector loops call inline. Where the fixed-point path needs an integer form of a course
-/// rule (snapping: grid_round(); first centres: grid_first_centre(), both in raster.hpp),
-/// the course header states why the two are equal. The edge functions on the doubled grid
-/// (fast_render.cpp) are the integer form of walk_edge()'s rule, tested against it. The
+/// vector loops call inline, and scan_triangle()'s depth and weight planes (depth_plane(),
+/// weight_planes(), ScreenPlane::at(); the divide of fragment_weights() is written out in the
+/// shading loops, where a call changed GCC's inlining). Where the fixed-point path needs
+/// an integer form of a course rule, raster.hpp states it and why the two are equal:
+/// snapping, grid_round(); first centres, grid_first_centre() (and its 32-bit form for the
+/// cull pass); the edge functions with the top-left rule, grid_edge(), edge_function() and
+/// fill_rule_value(), the integer form of walk_edge()'s rule (tests GridRules.*). The
 /// file is compiled with -ffp-contract=off, as the plain path (ISO C++, no extensions) is,
 /// so that no multiply-add is fused in one and not in the other.
 /// Options render() has that this renderer does not take (incremental edge stepping, no
