@@ -50,9 +50,9 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 REFERENCE_FILE = ".motor-reference"  # read by tools/grade.py
 PASS_MARK = 30  # a stripped chapter must score below this
 FULL_MARK = 100
-# What a starter copy leaves out, and why: each would show a student the answers. The
-# programs then draw with the plain renderer (chapter 08's frame_renderer.hpp), and the
-# CMake files build what is there.
+# What a starter copy leaves out, and why: the two renderers and the tool that would show a
+# student the answers, and the suites built on them. The programs then draw with the plain
+# renderer (chapter 08's frame_renderer.hpp), and the CMake files build what is there.
 LEFT_OUT = {
     "common/fast/": "the fast renderer evaluates every chapter's formulas in its own loops",
     "common/measure/src/reference.cpp": "the reference renderer: every stage again, in double",
@@ -138,7 +138,8 @@ def cmd_copy(args):
     print(f"starter: {dest} with chapter(s) {', '.join(chapters)} stripped ({count} regions):")
     for name, n in sorted(stripped.items()):
         print(f"  {name}: {n}")
-    print("starter: left out, since each would show the answers: " + ", ".join(sorted(LEFT_OUT)))
+    print("starter: left out (the renderers and the tool that would show the answers, and their suites: "
+          "LEFT_OUT in tools/make_starter.py): " + ", ".join(sorted(LEFT_OUT)))
     print(f"starter: build it with  make -C {dest} test  or  make -C {dest} grade CHAPTER={chapters[0]}")
     print(f"starter: its grade takes every other chapter's code from {ROOT} ({dest / REFERENCE_FILE}; "
           "where that tree is missing, the copy is graded as it is)")
