@@ -19,13 +19,11 @@ public:
     /// `fast`: use the fast renderer when there is one; `threads`: its threads (0 = every core).
     /// The scene must outlive the renderer, and its meshes must not change.
     explicit FrameRenderer(const motor::Scene& scene, bool fast = true, int threads = 0)
-        : scene_(scene) {
+        : scene_(scene), fast_(fast && fast_available()) {
 #ifdef MOTOR_HAVE_FAST_RENDERER
-        fast_ = fast;
         options_.threads = threads;
         if (fast_) prepared_ = motor::prepare_fast(scene);
 #else
-        (void)fast;
         (void)threads;
 #endif
     }
@@ -68,7 +66,7 @@ public:
     }
 
     /// "fast" or "plain": what draw() uses.
-    const char* name() const { return uses_fast() ? "fast" : "plain"; }
+    const char* name() const { return fast_ ? "fast" : "plain"; }
 
     /// The threads the last frame used.
     int threads_used() const {
@@ -79,17 +77,9 @@ public:
     }
 
 private:
-    bool uses_fast() const {
-#ifdef MOTOR_HAVE_FAST_RENDERER
-        return fast_;
-#else
-        return false;
-#endif
-    }
-
     const motor::Scene& scene_;
+    bool fast_;  ///< draw() uses the fast renderer
 #ifdef MOTOR_HAVE_FAST_RENDERER
-    bool fast_ = true;
     motor::FastOptions options_;
     motor::FastScene prepared_;
     motor::FastFrame kept_;
