@@ -24,7 +24,9 @@
 
 #include "motor/cli.hpp"
 #include "motor/error.hpp"
+#include "motor/image.hpp"
 #include "motor/obj.hpp"
+#include "motor/output.hpp"
 #include "motor/timing.hpp"
 
 namespace {
@@ -122,39 +124,25 @@ void append_number(std::string& line, float value) {
     line.append(text, result.ptr);
 }
 
-/// Writes v/f lines under a temporary name, then renames, so a stopped run leaves no
-/// half-written mesh behind.
+/// The mesh as v/f lines, written by write_text_file (image.hpp): under a temporary name of
+/// its own, then renamed, so a stopped run leaves no half-written mesh behind, and only over a
+/// regular file (as root, --out /dev/full replaced the device with a regular file).
 void write_obj(const Soup& soup, const std::filesystem::path& path, const std::string& header) {
-    std::filesystem::path tmp = path;
-    tmp += ".tmp";
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(tmp.c_str(), "w"), std::fclose);
-    if (!file) throw motor::Error(path.string(), "cannot open for writing");
-    std::string line = header;
-    auto flush = [&] {
-        std::fwrite(line.data(), 1, line.size(), file.get());
-        line.clear();
-    };
+    std::string text = header;
+    text.reserve(header.size() + soup.positions.size() * 36 + soup.triangles.size() * 24);
     for (const glm::vec3& p : soup.positions) {
-        line += 'v';
-        append_number(line, p.x);
-        append_number(line, p.y);
-        append_number(line, p.z);
-        line += '\n';
-        if (line.size() > (1 << 16)) flush();
+        text += 'v';
+        append_number(text, p.x);
+        append_number(text, p.y);
+        append_number(text, p.z);
+        text += '\n';
     }
     for (const auto& [a, b, c] : soup.triangles) {
-        line += 'f';
-        for (const int index : {a, b, c}) line += ' ' + std::to_string(index + 1);
-        line += '\n';
-        if (line.size() > (1 << 16)) flush();
+        text += 'f';
+        for (const int index : {a, b, c}) text.append(1, ' ').append(std::to_string(index + 1));
+        text += '\n';
     }
-    flush();
-    const bool ok = std::ferror(file.get()) == 0;
-    if (std::fclose(file.release()) != 0 || !ok) {
-        std::filesystem::remove(tmp);
-        throw motor::Error(path.string(), "write failed (disk full?)");
-    }
-    std::filesystem::rename(tmp, path);
+    motor::write_text_file(text, path);
 }
 
 }  // namespace
@@ -167,6 +155,8 @@ int main(int argc, char** argv) {
         args.finish();
         if (in_path.empty() || out_path.empty())
             throw motor::Error("", "usage: subdivide --in FILE.obj --out FILE.obj [--levels N]");
+        // Before the mesh is read: --out X naming --in X overwrote the input.
+        motor::refuse_overwriting_inputs(out_path, {{in_path, "--in"}});
 
         motor::Stopwatch clock;
         const motor::Mesh mesh = motor::load_obj(in_path);

@@ -14,6 +14,7 @@
 #include "motor/framebuffer.hpp"
 #include "motor/image.hpp"
 #include "motor/memory.hpp"
+#include "motor/output.hpp"
 #include "motor/render.hpp"
 #include "motor/scene.hpp"
 #include "motor/timing.hpp"
@@ -50,6 +51,15 @@ std::string describe(const motor::Scene& scene) {
     for (const motor::Light& l : scene.lighting.lights) s += " " + l.name + (l.on ? " on" : " off");
     s += "; " + std::to_string(scene.cameras.size()) + " camera(s)";
     return s;
+}
+
+/// Every file the scene read, so that --out cannot name one of them.
+std::vector<motor::InputFile> inputs_of(const motor::Scene& scene) {
+    std::vector<motor::InputFile> inputs{{scene.file, "the scene file"}};
+    for (const motor::SceneObject& o : scene.objects) inputs.push_back({o.path, "the mesh of " + o.name});
+    for (const motor::SceneMaterial& m : scene.materials)
+        if (!m.texture_path.empty()) inputs.push_back({m.texture_path, "the texture of material " + m.name});
+    return inputs;
 }
 
 // [prepare]
@@ -122,8 +132,14 @@ struct Timed {
     int threads = 0;   ///< the fast renderer's threads; 0 = every core
 };
 
-/// --frames N: one warm-up frame, then N timed frames (rendering only: the scene is loaded),
-/// and the memory the frames needed beside the scene's own data.
+/// The most frames --frames times, and the rendering time after which it stops early: a
+/// bound on the run whatever the scene and the size (100,000 frames ran for minutes).
+constexpr int max_timed_frames = 1000;
+constexpr double max_timed_ms = 60'000.0;
+
+/// --frames N: one warm-up frame, then up to N timed frames (rendering only: the scene is
+/// loaded; fewer when they pass max_timed_ms), and the memory the frames needed beside the
+/// scene's own data.
 void time_frames(const motor::Scene& scene, const motor::View& view, int frames, const Timed& timed) {
     const std::size_t loaded_peak = motor::peak_resident_bytes();
     const bool phase_peak = motor::reset_peak_resident();
@@ -133,9 +149,16 @@ void time_frames(const motor::Scene& scene, const motor::View& view, int frames,
     auto draw = [&] { return renderer.draw(view.camera, options, frame); };
     draw();
     std::vector<double> ms;
-    for (int i = 0; i < frames; ++i) ms.push_back(draw().times.total_ms);
+    double spent = 0.0;
+    for (int i = 0; i < frames && spent < max_timed_ms; ++i) {
+        ms.push_back(draw().times.total_ms);
+        spent += ms.back();
+    }
+    if (static_cast<int>(ms.size()) < frames)
+        std::printf("  --frames %d: stopped after %zu frames, at the %.0f s limit\n", frames, ms.size(),
+                    max_timed_ms / 1000.0);
     const motor::Timing t = motor::summarize(ms);
-    std::printf("frames=%d median_ms=%.3f min_ms=%.3f max_ms=%.3f\n", frames, t.median_ms, t.min_ms,
+    std::printf("frames=%zu median_ms=%.3f min_ms=%.3f max_ms=%.3f\n", ms.size(), t.median_ms, t.min_ms,
                 t.max_ms);
     std::size_t mesh = 0;
     for (const motor::SceneObject& o : scene.objects) mesh += motor::mesh_bytes(o.mesh);
@@ -166,15 +189,12 @@ constexpr Figure figures[] = {
     {"fig10_bunny_camera2_material2.png", "scenes/report.json", 2, 2},
 };
 
-bool ends_with(const std::string& s, const std::string& tail) {
-    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
     return motor::run_program("chapter-08", argc, argv, [](motor::Args& args) {
         const std::string assets = args.text("assets", "");
+        const bool out_given = args.has("out");
         const std::string out = args.text("out", "out/chapter-08");
         Request r;
         r.scene = args.text("scene", r.scene);
@@ -193,7 +213,7 @@ int main(int argc, char** argv) {
         const bool window = args.flag("window");
         chapter08::WindowOptions window_options;
         window_options.overlay = args.on_off("overlay", window_options.overlay);
-        const int frames = args.integer("frames", 0, 1, 100000);
+        const int frames = args.integer("frames", 0, 1, max_timed_frames);
         Timed timed;
         timed.fast = args.choice("renderer", "fast", {"fast", "plain"}) == "fast";
         if (timed.fast && !chapter08::FrameRenderer::fast_available() && args.has("renderer"))
@@ -202,7 +222,7 @@ int main(int argc, char** argv) {
         const bool one_view = args.has("scene") || args.has("camera") || args.has("material") ||
                               args.has("shading") || args.has("rotate-y") || args.has("blue") ||
                               args.has("keys") || args.has("size") || args.has("mesh") ||
-                              args.has("frames") || ends_with(out, ".png");
+                              args.has("frames") || motor::has_png_extension(out);
         args.finish();
 
         if (window) {
@@ -216,6 +236,7 @@ int main(int argc, char** argv) {
             return;
         }
         if (!one_view) {
+            if (out_given) motor::png_output(out, true, figures[0].file);  // a folder that exists
             for (const Figure& f : figures) {
                 Request figure;
                 figure.scene = f.scene;
@@ -224,17 +245,24 @@ int main(int argc, char** argv) {
                 std::printf("%s\n", f.file);
                 motor::View view;
                 const motor::Scene scene = prepare(figure, assets, view);
-                write(render_view(scene, view), out + "/" + f.file);
+                const std::string path = (std::filesystem::path(out) / f.file).string();
+                motor::refuse_overwriting_inputs(path, inputs_of(scene));
+                write(render_view(scene, view), path);
             }
             return;
         }
+        // Checked before the scene is read, so that a wrong --out costs nothing.
+        // With --frames, only a .png --out is written.
+        std::string path = motor::png_output(out, out_given, "view.png").string();
+        if (frames > 0 && !motor::has_png_extension(out)) path.clear();
         motor::View view;
         const motor::Scene scene = prepare(r, assets, view);
+        if (!path.empty()) motor::refuse_overwriting_inputs(path, inputs_of(scene));
         if (frames > 0) {
             time_frames(scene, view, frames, timed);
-            if (ends_with(out, ".png")) write(render_view(scene, view), out);
+            if (!path.empty()) write(render_view(scene, view), path);
             return;
         }
-        write(render_view(scene, view), ends_with(out, ".png") ? out : out + "/view.png");
+        write(render_view(scene, view), path);
     });
 }

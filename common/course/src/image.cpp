@@ -1,12 +1,21 @@
 #include "motor/image.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
+#include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <mutex>
+#include <new>
 #include <system_error>
 
 #include <stb_image.h>
@@ -23,12 +32,113 @@ Image::Image(int width_, int height_, Rgb8 fill)
 
 namespace {
 
-/// A temporary name beside `path`, so the final rename never crosses file systems.
-fs::path temporary_beside(const fs::path& path) {
-    fs::path tmp = path;
-    tmp += ".tmp";
-    return tmp;
+// ---- writing: whole or not at all ---------------------------------------------------------
+
+// The temporary files being written, so that SIGINT or SIGTERM can remove them: a stopped run
+// left NAME.png.tmp behind. Fixed-size storage, because a signal handler may not allocate.
+constexpr int max_pending = 8;
+constexpr std::size_t max_pending_name = 4096;
+char pending_name[max_pending][max_pending_name];
+std::atomic<bool> pending_claimed[max_pending];  // a Temporary owns the slot
+std::atomic<bool> pending_used[max_pending];     // and its name is complete: the handler may use it
+struct sigaction previous_action[2];
+constexpr int cleaned_signals[2] = {SIGINT, SIGTERM};
+
+extern "C" void remove_pending_and_reraise(int signal_number) {
+    for (int i = 0; i < max_pending; ++i)
+        if (pending_used[i].load()) ::unlink(pending_name[i]);
+    for (int k = 0; k < 2; ++k)
+        if (cleaned_signals[k] == signal_number) {
+            // The handler that was there before ours (the default: the process ends with the
+            // signal's status, as the shell expects).
+            ::sigaction(signal_number, &previous_action[k], nullptr);
+            if (previous_action[k].sa_handler != SIG_DFL && previous_action[k].sa_handler != SIG_IGN &&
+                !(previous_action[k].sa_flags & SA_SIGINFO)) {
+                previous_action[k].sa_handler(signal_number);
+                return;
+            }
+        }
+    ::raise(signal_number);
 }
+
+void install_cleanup_once() {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        for (int k = 0; k < 2; ++k) {
+            struct sigaction current {};
+            ::sigaction(cleaned_signals[k], nullptr, &current);
+            if (current.sa_handler == SIG_IGN) continue;  // ignored on purpose (nohup): leave it so
+            struct sigaction ours {};
+            ours.sa_handler = remove_pending_and_reraise;
+            ::sigemptyset(&ours.sa_mask);
+            ::sigaction(cleaned_signals[k], &ours, &previous_action[k]);
+        }
+    });
+}
+
+/// A temporary file beside the target (so the final rename never crosses file systems),
+/// named uniquely for this process and call: two runs writing the same --out no longer share
+/// one NAME.png.tmp, which made one of them fail "No such file or directory".
+class Temporary {
+public:
+    explicit Temporary(const fs::path& target) {
+        install_cleanup_once();
+        static std::atomic<unsigned> counter{0};
+        for (int attempt = 0; attempt < 100 && fd_ < 0; ++attempt) {
+            path_ = target;
+            path_ += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+            fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+            if (fd_ < 0 && errno != EEXIST) break;
+        }
+        if (fd_ < 0) throw Error(target.string(), std::string("cannot write: ") + std::strerror(errno));
+        const std::string& name = path_.native();
+        for (slot_ = 0; slot_ < max_pending && name.size() < max_pending_name; ++slot_) {
+            bool expected = false;
+            if (!pending_claimed[slot_].compare_exchange_strong(expected, true)) continue;
+            std::memcpy(pending_name[slot_], name.c_str(), name.size() + 1);
+            pending_used[slot_].store(true);
+            return;
+        }
+        slot_ = -1;  // more than max_pending at once: written all the same, only not cleaned up
+    }
+    Temporary(const Temporary&) = delete;
+    Temporary& operator=(const Temporary&) = delete;
+    ~Temporary() {
+        if (fd_ >= 0) ::close(fd_);
+        if (!renamed_) ::unlink(path_.c_str());
+        if (slot_ >= 0) {
+            pending_used[slot_].store(false);
+            pending_claimed[slot_].store(false);
+        }
+    }
+
+    /// Writes every byte and closes the file; the errno of the first failure, or 0.
+    int write_all_and_close(const unsigned char* data, std::size_t size) {
+        int error = 0;
+        while (size > 0 && error == 0) {
+            const ssize_t n = ::write(fd_, data, size);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) error = n < 0 ? errno : EIO;
+            else data += n, size -= static_cast<std::size_t>(n);
+        }
+        if (::close(fd_) != 0 && error == 0) error = errno;
+        fd_ = -1;
+        return error;
+    }
+
+    /// Moves the file into place; the errno of a failure, or 0.
+    int rename_to(const fs::path& target) {
+        if (::rename(path_.c_str(), target.c_str()) != 0) return errno;
+        renamed_ = true;
+        return 0;
+    }
+
+private:
+    fs::path path_;
+    int fd_ = -1;
+    int slot_ = -1;
+    bool renamed_ = false;
+};
 
 void make_parent(const fs::path& path) {
     std::error_code ec;
@@ -36,16 +146,36 @@ void make_parent(const fs::path& path) {
     if (ec) throw Error(path.string(), "cannot create folder: " + ec.message());
 }
 
-void rename_into_place(const fs::path& tmp, const fs::path& path) {
+// A rename over a device, a FIFO or a socket would replace it with a regular file (as root,
+// `subdivide --out /dev/full` replaced the device node), and over a folder it fails.
+void refuse_unless_regular_or_new(const fs::path& path) {
     std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) {
-        // Its own error code: reusing `ec` for the clean-up reported "cannot write: Success".
+    const fs::file_status status = fs::status(path, ec);
+    if (status.type() == fs::file_type::not_found) return;
+    if (fs::is_directory(status)) throw Error(path.string(), "cannot write: is a folder");
+    if (!fs::is_regular_file(status))
+        throw Error(path.string(), "cannot write: not a regular file (a device, a FIFO or a socket); "
+                                   "outputs are written only to regular files or new paths");
+}
+
+void write_whole(const fs::path& path, const unsigned char* data, std::size_t size) {
+    refuse_unless_regular_or_new(path);
+    make_parent(path);
+    Temporary tmp(path);
+    if (const int why = tmp.write_all_and_close(data, size); why != 0)
+        throw Error(path.string(), std::string("cannot write: ") + std::strerror(why));
+    if (const int why = tmp.rename_to(path); why != 0) {
         std::error_code ignored;
-        fs::remove(tmp, ignored);
         if (fs::is_directory(path, ignored)) throw Error(path.string(), "cannot write: is a folder");
-        throw Error(path.string(), "cannot write: " + ec.message());
+        throw Error(path.string(), std::string("cannot write: ") + std::strerror(why));
     }
+}
+
+// ---- reading ---------------------------------------------------------------------------
+
+[[noreturn]] void out_of_memory(const std::string& name, double bytes) {
+    const long long mb = static_cast<long long>(std::ceil(bytes / (1024.0 * 1024.0)));
+    throw Error(name, "not enough memory to load " + name + " (" + std::to_string(std::max(mb, 1LL)) + " MB)");
 }
 
 // [png_only]
@@ -60,27 +190,82 @@ bool has_png_signature(const unsigned char* data, std::size_t size) {
            std::equal(png_signature, png_signature + sizeof png_signature, data);
 }
 
+/// What the chunk walk learns of a PNG: its header, and where its palette is.
+struct PngLayout {
+    std::uint32_t width = 0, height = 0;
+    int bit_depth = 0, colour_type = 0;
+    std::size_t palette_at = 0;        ///< offset of the PLTE chunk's length field, 0 if none
+    std::uint32_t palette_length = 0;  ///< its data bytes
+};
+
+std::uint32_t be32(const unsigned char* p) {
+    return std::uint32_t{p[0]} << 24 | std::uint32_t{p[1]} << 16 | std::uint32_t{p[2]} << 8 | std::uint32_t{p[3]};
+}
+
+// The header's numbers, checked as the PNG specification states them: stb_image says
+// "unknown image type" for a bit depth of 7 or a width of 0 (its other decoders had the last
+// word), which names nothing.
+void check_header(const PngLayout& png, const std::string& name) {
+    if (png.width == 0 || png.height == 0)
+        throw Error(name, "corrupt image: its header says " + std::to_string(png.width) + "x" +
+                              std::to_string(png.height) + " pixels (a PNG has at least one)");
+    if (png.width > 0x7fffffffu || png.height > 0x7fffffffu)
+        throw Error(name, "corrupt image: a side of " + std::to_string(std::max(png.width, png.height)) +
+                              " pixels is more than a PNG may have (2^31 - 1)");
+    const int d = png.bit_depth;
+    const bool depth_ok = [&] {
+        switch (png.colour_type) {
+            case 0: return d == 1 || d == 2 || d == 4 || d == 8 || d == 16;
+            case 3: return d == 1 || d == 2 || d == 4 || d == 8;
+            case 2: case 4: case 6: return d == 8 || d == 16;
+            default: return false;
+        }
+    }();
+    if (png.colour_type != 0 && png.colour_type != 2 && png.colour_type != 3 && png.colour_type != 4 &&
+        png.colour_type != 6)
+        throw Error(name, "corrupt image: colour type " + std::to_string(png.colour_type) +
+                              " is not a PNG colour type (0, 2, 3, 4 or 6)");
+    if (!depth_ok)
+        throw Error(name, "corrupt image: bit depth " + std::to_string(d) + " is not a PNG bit depth for colour type " +
+                              std::to_string(png.colour_type));
+}
+
 // Walks the chunks (length, type, data, CRC) up to IEND as stb_image reads them, and refuses
-// two things it mishandles (both found by fuzz_texture):
+// what it mishandles or misreports (found by fuzz_texture and by hand):
 // - a chunk whose length runs past the end of the data: stb_image grows its IDAT buffer to
 //   the length a chunk claims before reading it, so a 100-byte file made it allocate 2 GiB;
 // - an empty IDAT chunk while no image data has arrived: stb_image then memcpy's 0 bytes to
-//   its still-null buffer, which is undefined behaviour.
-void refuse_unless_png(const unsigned char* data, std::size_t size, const std::string& name) {
+//   its still-null buffer, which is undefined behaviour;
+// - a file without IEND, which stb_image refuses with an empty reason.
+PngLayout walk_png(const unsigned char* data, std::size_t size, const std::string& name) {
     if (!has_png_signature(data, size))
         throw Error(name, "not a readable image: not a PNG file (Motor reads PNG images only)");
-    const auto be32 = [&](std::size_t at) {
-        return std::uint32_t{data[at]} << 24 | std::uint32_t{data[at + 1]} << 16 |
-               std::uint32_t{data[at + 2]} << 8 | std::uint32_t{data[at + 3]};
-    };
+    PngLayout png;
     bool image_data = false;  // an IDAT chunk with bytes in it has been seen
+    bool ended = false;
     for (std::size_t at = sizeof png_signature; size - at >= 8;) {
-        const std::uint32_t length = be32(at);
+        const std::uint32_t length = be32(data + at);
         const auto is = [&](const char* type) { return std::equal(data + at + 4, data + at + 8, type); };
         if (length > size - at - 8)
             throw Error(name, "corrupt image: a chunk claims " + std::to_string(length) +
                                   " bytes, more than the file holds (cut short?)");
-        if (is("IEND")) break;
+        if (at == sizeof png_signature) {
+            if (!is("IHDR") || length != 13)
+                throw Error(name, "corrupt image: the first chunk is not a 13-byte IHDR header");
+            png.width = be32(data + at + 8);
+            png.height = be32(data + at + 12);
+            png.bit_depth = data[at + 16];
+            png.colour_type = data[at + 17];
+            check_header(png, name);
+        }
+        if (is("IEND")) {
+            ended = true;
+            break;
+        }
+        if (is("PLTE") && png.palette_at == 0) {
+            png.palette_at = at;
+            png.palette_length = length;
+        }
         if (is("IDAT")) {
             if (length == 0 && !image_data)
                 throw Error(name, "corrupt image: an empty IDAT chunk before the image data");
@@ -89,41 +274,62 @@ void refuse_unless_png(const unsigned char* data, std::size_t size, const std::s
         at += 8 + std::size_t{length};
         at += std::min<std::size_t>(4, size - at);  // the CRC, which stb_image does not check
     }
+    if (png.width == 0) throw Error(name, "corrupt image: no IHDR header (cut short?)");
+    if (!ended) throw Error(name, "corrupt image: the file ends before its IEND chunk (cut short?)");
+    return png;
 }
 // [png_only]
+
+// A palette image whose pixels name entries past the end of its PLTE chunk: stb_image reads
+// those entries from a palette array it never filled, so the image was made of whatever the
+// stack held (valgrind: conditional jumps on uninitialised values; three runs, three images).
+// The palette is given all 256 entries here, the missing ones filled with `fill`, so every
+// index reads a defined colour; decoding with two fills tells whether any pixel used one.
+std::vector<unsigned char> with_full_palette(const unsigned char* data, std::size_t size,
+                                             const PngLayout& png, unsigned char fill) {
+    const std::size_t at = png.palette_at, length = png.palette_length;
+    std::vector<unsigned char> out(data, data + at);
+    const unsigned char full[4] = {0, 0, 3, 0};  // 768, big-endian
+    out.insert(out.end(), full, full + 4);
+    out.insert(out.end(), data + at + 4, data + at + 8 + length);  // "PLTE" and its colours
+    out.insert(out.end(), 768 - length, fill);
+    out.insert(out.end(), 4, 0);  // a CRC, which stb_image does not check
+    const std::size_t rest = std::min(size, at + 12 + length);
+    out.insert(out.end(), data + rest, data + size);
+    return out;
+}
+
+using StbPixels = std::unique_ptr<unsigned char, void (*)(void*)>;
+
+StbPixels stb_decode(const unsigned char* data, std::size_t size, const std::string& name, double bytes_needed) {
+    int width = 0, height = 0, channels = 0;
+    StbPixels pixels(stbi_load_from_memory(data, static_cast<int>(size), &width, &height, &channels, 3),
+                     stbi_image_free);
+    if (!pixels) {
+        const std::string reason = stbi_failure_reason() ? stbi_failure_reason() : "";
+        if (reason == "outofmem") out_of_memory(name, bytes_needed);
+        throw Error(name, "corrupt image: " + (reason.empty() ? std::string("stb_image gave no reason") : reason));
+    }
+    return pixels;
+}
 
 }  // namespace
 
 void write_png(const Image& image, const fs::path& path) {
-    make_parent(path);
-    const fs::path tmp = temporary_beside(path);
     static_assert(sizeof(Rgb8) == 3, "stb_image_write wants packed RGB");
     // stb encodes to memory and Motor writes the bytes itself: stbi_write_png() ignores the
     // results of fwrite and fclose, so on a full disk it reported success for a cut-short
     // file, which was then renamed into place.
-    std::FILE* file = std::fopen(tmp.c_str(), "wb");
-    if (!file) throw Error(path.string(), std::string("cannot write: ") + std::strerror(errno));
-    struct Sink {
-        std::FILE* file;
-        int error = 0;  // errno of the first failed write, flush or close
-    } sink{file};
+    std::vector<unsigned char> bytes;
     const auto put = [](void* context, void* data, int size) {
-        auto& s = *static_cast<Sink*>(context);
-        const auto n = static_cast<std::size_t>(size);
-        if (s.error == 0 && std::fwrite(data, 1, n, s.file) != n) s.error = errno ? errno : EIO;
+        auto& out = *static_cast<std::vector<unsigned char>*>(context);
+        const auto* p = static_cast<const unsigned char*>(data);
+        out.insert(out.end(), p, p + size);
     };
-    const bool encoded = stbi_write_png_to_func(put, &sink, image.width, image.height, 3,
-                                                image.pixels.data(), image.width * 3) != 0;
-    if (std::fflush(file) != 0 && sink.error == 0) sink.error = errno ? errno : EIO;
-    if (std::fclose(file) != 0 && sink.error == 0) sink.error = errno ? errno : EIO;  // always closed
-    if (!encoded || sink.error != 0) {
-        const int why = sink.error;
-        std::error_code ignored;
-        fs::remove(tmp, ignored);
-        throw Error(path.string(), std::string("cannot write PNG") +
-                                       (why != 0 ? std::string(": ") + std::strerror(why) : std::string()));
-    }
-    rename_into_place(tmp, path);
+    if (stbi_write_png_to_func(put, &bytes, image.width, image.height, 3, image.pixels.data(),
+                               image.width * 3) == 0)
+        throw Error(path.string(), "cannot write PNG: the encoder failed");
+    write_whole(path, bytes.data(), bytes.size());
 }
 
 Image decode_image(const unsigned char* data, std::size_t size, const std::string& name,
@@ -131,23 +337,37 @@ Image decode_image(const unsigned char* data, std::size_t size, const std::strin
     // stb_image takes the length as an int.
     if (size > static_cast<std::size_t>(std::numeric_limits<int>::max()))
         throw Error(name, "is " + std::to_string(size) + " bytes, too large for an image file");
-    refuse_unless_png(data, size, name);
-    const int length = static_cast<int>(size);
-    int width = 0, height = 0, channels = 0;
-    // Read the header alone first, so data that lies about its size cannot make us
-    // allocate gigabytes.
-    if (!stbi_info_from_memory(data, length, &width, &height, &channels))
-        throw Error(name, std::string("not a readable image: ") + stbi_failure_reason());
-    if (width <= 0 || height <= 0 || static_cast<long long>(width) * height > max_pixels)
-        throw Error(name, "image of " + std::to_string(width) + "x" + std::to_string(height) +
+    const PngLayout png = walk_png(data, size, name);
+    // Checked on the header alone, so data that lies about its size cannot make us allocate
+    // gigabytes.
+    const long long pixels = static_cast<long long>(png.width) * png.height;
+    if (pixels > max_pixels)
+        throw Error(name, "image of " + std::to_string(png.width) + "x" + std::to_string(png.height) +
                               " pixels is larger than the limit of " + std::to_string(max_pixels));
-    std::unique_ptr<unsigned char, void (*)(void*)> pixels(
-        stbi_load_from_memory(data, length, &width, &height, &channels, 3), stbi_image_free);
-    if (!pixels) throw Error(name, std::string("corrupt image: ") + stbi_failure_reason());
-    Image image(width, height);
-    std::copy_n(pixels.get(), image.pixels.size() * 3,
-                reinterpret_cast<unsigned char*>(image.pixels.data()));
-    return image;
+    // What decoding holds at its peak: the inflated rows (up to 8 bytes a pixel), stb's RGB
+    // result and the Image.
+    const double bytes_needed = static_cast<double>(pixels) * (8 + 3 + 3);
+    try {
+        const bool short_palette = png.colour_type == 3 && png.palette_at != 0 &&
+                                   png.palette_length < 768 && png.palette_length % 3 == 0;
+        StbPixels decoded(nullptr, stbi_image_free);
+        if (short_palette) {
+            const std::vector<unsigned char> black = with_full_palette(data, size, png, 0x00);
+            const std::vector<unsigned char> white = with_full_palette(data, size, png, 0xff);
+            decoded = stb_decode(black.data(), black.size(), name, bytes_needed);
+            const StbPixels other = stb_decode(white.data(), white.size(), name, bytes_needed);
+            if (!std::equal(decoded.get(), decoded.get() + pixels * 3, other.get()))
+                throw Error(name, "corrupt image: a pixel names a colour past the " +
+                                      std::to_string(png.palette_length / 3) + " of its palette (PLTE)");
+        } else {
+            decoded = stb_decode(data, size, name, bytes_needed);
+        }
+        Image image(static_cast<int>(png.width), static_cast<int>(png.height));
+        std::copy_n(decoded.get(), image.pixels.size() * 3, reinterpret_cast<unsigned char*>(image.pixels.data()));
+        return image;
+    } catch (const std::bad_alloc&) {
+        out_of_memory(name, bytes_needed);
+    }
 }
 
 Image read_image(const fs::path& path, long long max_pixels) {
@@ -155,6 +375,7 @@ Image read_image(const fs::path& path, long long max_pixels) {
     std::error_code ec;
     const fs::file_status status = fs::status(path, ec);
     if (status.type() == fs::file_type::not_found) throw Error(name, "no such file");
+    if (ec) throw Error(name, "cannot be examined: " + ec.message());  // a symlink loop, a denied folder
     if (fs::is_directory(status)) throw Error(name, "is a folder, not an image");
     // The whole file is read before decoding: a FIFO would block and /dev/zero never end.
     if (!fs::is_regular_file(status)) throw Error(name, "is not a regular file");
@@ -167,32 +388,25 @@ Image read_image(const fs::path& path, long long max_pixels) {
     std::vector<unsigned char> bytes;
     unsigned char buffer[1 << 16];
     std::size_t got = 0;
-    while ((got = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
-        // A file that is not a PNG is refused from its first bytes, not after reading it all.
-        if (bytes.empty() && !has_png_signature(buffer, got))
-            throw Error(name, "not a readable image: not a PNG file (Motor reads PNG images only)");
-        bytes.insert(bytes.end(), buffer, buffer + got);
-        if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-            throw Error(name, "is too large for an image file");
+    try {
+        if (!ec) bytes.reserve(static_cast<std::size_t>(size));
+        while ((got = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
+            // A file that is not a PNG is refused from its first bytes, not after reading it all.
+            if (bytes.empty() && !has_png_signature(buffer, got))
+                throw Error(name, "not a readable image: not a PNG file (Motor reads PNG images only)");
+            bytes.insert(bytes.end(), buffer, buffer + got);
+            if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+                throw Error(name, "is too large for an image file");
+        }
+    } catch (const std::bad_alloc&) {
+        out_of_memory(name, static_cast<double>(size));
     }
     if (std::ferror(file.get())) throw Error(name, std::string("cannot be read: ") + std::strerror(errno));
     return decode_image(bytes.data(), bytes.size(), name, max_pixels);
 }
 
 void write_text_file(const std::string& text, const fs::path& path) {
-    make_parent(path);
-    const fs::path tmp = temporary_beside(path);
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        out.flush();
-        if (!out) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw Error(path.string(), "cannot write");
-        }
-    }
-    rename_into_place(tmp, path);
+    write_whole(path, reinterpret_cast<const unsigned char*>(text.data()), text.size());
 }
 
 }  // namespace motor
