@@ -1,6 +1,6 @@
 // Chapter 05's classic mistakes, one named test each. Each test holds the normals to a
-// hand-computed answer and feeds the mistaken computation into the same check, which must
-// refuse it.
+// hand-computed answer, then checks a second case on which the mistake shows another way
+// (a scaled copy, the other winding, the direction the mistake would give).
 
 #include <array>
 #include <cmath>
@@ -42,7 +42,10 @@ TEST(ClassicMistakes, FaceNormalNotNormalised) {
     motor::test::points(6);
     const std::array<glm::vec3, 3> p{glm::vec3(0, 0, 0), glm::vec3(6, 0, 0), glm::vec3(0, 4, 0)};
     EXPECT_TRUE(unit_along(motor::face_normal(p), {0, 0, 1}));
-    EXPECT_FALSE(unit_along(glm::cross(p[1] - p[0], p[2] - p[0]), {0, 0, 1})) << "(0, 0, 24) passes the check";
+    // The same triangle 100 times larger has the same normal: the unnormalised cross product
+    // would be (0, 0, 240000) instead of (0, 0, 24).
+    const std::array<glm::vec3, 3> big{100.0f * p[0], 100.0f * p[1], 100.0f * p[2]};
+    EXPECT_TRUE(unit_along(motor::face_normal(big), {0, 0, 1})) << "the triangle scaled by 100";
 }
 
 // A vertex normal is the weighted sum of its faces' normals, then normalised. The sum
@@ -54,8 +57,15 @@ TEST(ClassicMistakes, VertexNormalNotNormalised) {
     ASSERT_EQ(n.size(), m.positions.size());
     // By hand: area weighting sums the cross products, (0, 0, 16) + (1, 0, 0).
     EXPECT_TRUE(unit_along(n[0], {1, 0, 16}));
-    EXPECT_FALSE(unit_along(glm::vec3(1, 0, 16), {1, 0, 16}));
-    for (std::size_t v = 0; v < n.size(); ++v) EXPECT_NEAR(glm::length(n[v]), 1.0f, 1e-6f) << "vertex " << v;
+    for (std::size_t v = 0; v < n.size(); ++v)
+        EXPECT_NEAR(glm::length(n[v]), 1.0f, 1e-6f)
+            << "vertex " << v << ": the normal (" << n[v].x << ", " << n[v].y << ", " << n[v].z
+            << ") has length " << glm::length(n[v]) << "; divide the weighted sum by its length";
+    // The mesh ten times larger: the sums grow a hundredfold, the normals must not change.
+    motor::Mesh big = m;
+    for (glm::vec3& p : big.positions) p *= 10.0f;
+    EXPECT_TRUE(unit_along(motor::vertex_normals(big, motor::NormalWeighting::area)[0], {1, 0, 16}))
+        << "the mesh scaled by 10";
 }
 
 // The face normal is (p1 − p0) × (p2 − p0) for a counter-clockwise face: swapped operands
@@ -64,7 +74,8 @@ TEST(ClassicMistakes, CrossProductOperandsSwapped) {
     motor::test::points(5);
     const std::array<glm::vec3, 3> p{glm::vec3(1, 1, 2), glm::vec3(3, 1, 2), glm::vec3(1, 2, 2)};
     EXPECT_TRUE(unit_along(motor::face_normal(p), {0, 0, 1}));
-    EXPECT_FALSE(unit_along(glm::normalize(glm::cross(p[2] - p[0], p[1] - p[0])), {0, 0, 1}));
+    // The same corners in the other order run clockwise seen from +z: the normal is -z.
+    EXPECT_TRUE(unit_along(motor::face_normal({p[0], p[2], p[1]}), {0, 0, -1})) << "corners 0, 2, 1";
 }
 
 // Area weighting sums the un-normalised cross products. Normalising each face normal first
@@ -74,6 +85,9 @@ TEST(ClassicMistakes, FaceNormalsNormalisedBeforeTheAreaSum) {
     const motor::Mesh m = two_unequal_faces();
     const glm::vec3 n = motor::vertex_normals(m, motor::NormalWeighting::area)[0];
     EXPECT_TRUE(unit_along(n, {1, 0, 16}));
-    // The mistake: (0, 0, 1) + (1, 0, 0), the 45° bisector.
-    EXPECT_FALSE(unit_along(glm::normalize(glm::vec3(1, 0, 1)), {1, 0, 16}));
+    // The mistake gives (0, 0, 1) + (1, 0, 0), the 45° bisector; the area sum is 3.6° from +z.
+    const double from_bisector = motor::angle_between(n, glm::vec3(1, 0, 1)) * 180.0 / 3.14159265358979;
+    EXPECT_GT(from_bisector, 40.0) << "the vertex normal is " << from_bisector
+                                   << "° from the bisector (1, 0, 1)/√2 of the two unit normals; the area "
+                                      "sum (1, 0, 16) is 41.4° from it: sum the cross products, not unit normals";
 }

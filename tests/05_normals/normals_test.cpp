@@ -226,7 +226,8 @@ TEST(VertexNormals, FanOfUnequalTrianglesWeighsAsTheMathSays) {
 // half-angle α_v = max_f asin(R_f) < 90° around v; a positive combination of vectors in a
 // convex cone stays in it, so
 //     angle(vertex normal, v) ≤ α_v = max over faces f at v of asin(R_f),
-// for either weighting. Refining the sphere shrinks every R_f, hence the bound.
+// for either weighting. Refining the sphere shrinks every R_f, hence the bound. The bound
+// says nothing about length, so the test checks that each normal is unit as well.
 
 TEST(VertexNormals, SphereNormalsConvergeWithinTheDerivedBound) {
     test::points(9);
@@ -243,9 +244,18 @@ TEST(VertexNormals, SphereNormalsConvergeWithinTheDerivedBound) {
             }
             double worst_error = 0, worst_bound = 0;
             for (std::size_t v = 0; v < n.size(); ++v) {
+                // The bound is on the direction alone (any positive mix of the face normals
+                // is inside the cone), so the length is checked on its own: unit, as promised.
+                const double length = glm::length(glm::dvec3(n[v]));
+                ASSERT_NEAR(length, 1.0, 1e-6)
+                    << "level " << level << " vertex " << v << ": the vertex normal has length " << length
+                    << ", expected 1 (normalise the weighted sum of the face normals)";
                 const double error = angle_between(n[v], sphere.positions[v]);
                 // 1e-6 rad: the rounding of the float positions, far below any bound here.
-                EXPECT_LE(error, bound[v] + 1e-6) << "level " << level << " vertex " << v;
+                EXPECT_LE(error, bound[v] + 1e-6)
+                    << "level " << level << " vertex " << v << ": the normal is " << error
+                    << " rad from the exact normal (the vertex's position), more than the bound " << bound[v]
+                    << " rad of its widest face";
                 worst_error = std::max(worst_error, error);
                 worst_bound = std::max(worst_bound, bound[v]);
             }
