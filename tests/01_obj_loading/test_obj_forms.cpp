@@ -270,9 +270,11 @@ TEST(ObjSyntax, AcceptedVariants) {
     ASSERT_EQ(mesh.triangles.size(), 1u);
 }
 
-TEST(ObjTriangulation, LargestPolygonTinyobjloaderCanCount) {
+// Real files have faces of more than 255 corners, which tinyobjloader counts in one byte
+// (a 1024-gon says 0): the loader takes the count from its own pass, up to the cap.
+TEST(ObjTriangulation, LargestPolygonTheCapAllows) {
     motor::test::points(1);
-    // A convex 255-gon on the unit circle: 253 fan triangles, area n/2 · sin(2π/n).
+    // A convex n-gon on the unit circle: n − 2 fan triangles, area n/2 · sin(2π/n).
     const int n = motor::max_obj_face_corners;
     std::string text, face = "f";
     for (int i = 0; i < n; ++i) {

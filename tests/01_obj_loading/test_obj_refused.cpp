@@ -75,7 +75,7 @@ TEST(ObjRefused, MalformedNumber) {
 
 TEST(ObjRefused, VertexWithTwoCoordinates) {
     motor::test::points(1);
-    expect_bad_file("short_vertex.obj", 2, "'v' needs 3 numbers (x y z) or 6 (x y z r g b), found 2");
+    expect_bad_file("short_vertex.obj", 2, "'v' needs 3 numbers (x y z), 4 (x y z w) or 6 (x y z r g b), found 2");
 }
 
 TEST(ObjRefused, FaceWithTwoCorners) {
@@ -158,11 +158,13 @@ TEST(ObjRefused, NumbersTinyobjloaderWouldMisread) {
     expect_bad_text("v 0 0 Infinity\n", 1, "coordinate 'Infinity' is not a finite number");
     expect_bad_text("v 1e39 0 0\n", 1, "coordinate '1e39' is too large for a float");
     expect_bad_text("v +-1 0 0\n", 1, "coordinate '+-1' is not a number");
-    expect_bad_text("v 1 2 3 4\n", 1, "found 4");
+    // `v x y z w`, `vt u` and `vn 0 0 0` are accepted (test_obj_forms.cpp): the first two are
+    // the specification's forms, the third what exporters write for a normal they lack.
+    expect_bad_text("v 1 2 3 4 5\n", 1, "found 5");
     expect_bad_text("v 1 2 3 4 5 6 7\n", 1, "found 7");
-    expect_bad_text("vt 0.5\n", 1, "'vt' needs 2 numbers (u v) or 3 (u v w), found 1");
+    expect_bad_text("vt\n", 1, "'vt' needs 1 to 3 numbers (u [v [w]]), found 0");
+    expect_bad_text("vt 0 0 0 0\n", 1, "found 4");
     expect_bad_text("vn 0 1\n", 1, "'vn' needs 3 numbers (x y z), found 2");
-    expect_bad_text("vn 0 0 0\n", 1, "normal (0, 0, 0) has no direction");
     expect_bad_text("v\n", 1, "found 0");
 }
 
@@ -187,8 +189,11 @@ TEST(ObjRefused, CornersTinyobjloaderWouldMisread) {
 TEST(ObjRefused, StatementsThatAreNotObj) {
     motor::test::points(2);
     expect_bad_text(triangle + "f 1 2 3 # the first face\n", 4, "a comment must be on a line of its own");
-    expect_bad_text(triangle + "hello world\n", 4, "unknown keyword 'hello'");
-    expect_bad_text(triangle + "usemtlred\n", 4, "unknown keyword 'usemtlred'");
+    // A statement Motor does not know (`hello world`, `usemtlred`) is skipped with a warning
+    // (test_obj_forms.cpp); a first word that is no keyword at all means this is not OBJ.
+    expect_bad_text(triangle + "{\"meshes\": []}\n", 4, "'{\"meshes\":' is not an OBJ statement");
+    expect_bad_text(triangle + "<html>\n", 4, "'<html>' is not an OBJ statement");
+    expect_bad_text(triangle + "3 4 5\n", 4, "'3' is not an OBJ statement");
     expect_bad_text(triangle + "usemtl\nf 1 2 3\n", 4, "'usemtl' needs one material name");
     expect_bad_text(triangle + "usemtl a b\n", 4, "'usemtl' needs one material name");
     expect_bad_text(triangle + "s\n", 4, "'s' needs one smoothing group");
@@ -206,7 +211,9 @@ TEST(ObjRefused, LineNumbersCountEveryLineEnding) {
     expect_bad_text("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", 4, "vertex index 4");
 }
 
-TEST(ObjRefused, PolygonTooLargeForTinyobjloader) {
+// tinyobjloader's one-byte count is corrected (test_obj_forms.cpp); the cap that is left
+// bounds the ear clipping.
+TEST(ObjRefused, PolygonAboveTheCornerCap) {
     motor::test::points(1);
     std::string text, face = "f";
     for (int i = 0; i <= motor::max_obj_face_corners; ++i) {
@@ -214,7 +221,7 @@ TEST(ObjRefused, PolygonTooLargeForTinyobjloader) {
         face.append(" ").append(std::to_string(i + 1));  // not " " + ...: a false -Wrestrict in GCC 12
     }
     const int line = motor::max_obj_face_corners + 2;
-    expect_bad_text(text + face + "\n", line, "found 256");
+    expect_bad_text(text + face + "\n", line, "found " + std::to_string(motor::max_obj_face_corners + 1));
 }
 
 }  // namespace

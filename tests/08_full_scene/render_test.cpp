@@ -216,10 +216,10 @@ TEST(FullScene, TextureOnlyOnTheFacesThatCarryIt) {
         o.textures = false;
         return o;
     }());
-    scene.materials[1].texture = motor::Texture{1, 1, {glm::vec3(1.0f)}};
+    scene.materials[1].texture = std::make_shared<const motor::Texture>(motor::Texture{1, 1, {glm::vec3(1.0f)}});
     const motor::Framebuffer white = draw(scene, 0, nullptr, options);
     EXPECT_EQ(white.color, plain.color);
-    scene.materials[1].texture = motor::Texture{1, 1, {glm::vec3(0.0f)}};
+    scene.materials[1].texture = std::make_shared<const motor::Texture>(motor::Texture{1, 1, {glm::vec3(0.0f)}});
     const motor::Framebuffer black = draw(scene, 0, nullptr, options);
 
     // Where the 72 faces fall on the screen, whatever is in front of them.

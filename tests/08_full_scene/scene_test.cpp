@@ -64,8 +64,8 @@ TEST(SceneFile, ReportSceneHoldsTheReportsNumbers) {
     ASSERT_EQ(scene.materials.size(), 2u);
     expect_same_material(scene.materials[0].material, motor::report_material(1));
     expect_same_material(scene.materials[1].material, motor::report_material(2));
-    EXPECT_TRUE(scene.materials[0].texture.has_value());
-    EXPECT_TRUE(scene.materials[1].texture.has_value());
+    EXPECT_NE(scene.materials[0].texture, nullptr);
+    EXPECT_NE(scene.materials[1].texture, nullptr);
     expect_same_lighting(scene.lighting, motor::report_lighting());
     ASSERT_EQ(scene.cameras.size(), 3u);
     for (int k = 1; k <= 3; ++k) {
@@ -182,7 +182,7 @@ TEST(SceneFile, BenchSceneIsTheDesignScene) {
     EXPECT_EQ(m.diffuse, glm::vec3(0.2775f));
     EXPECT_EQ(m.specular, glm::vec3(0.773911f));
     EXPECT_EQ(m.shininess, 89.6f);
-    EXPECT_FALSE(scene.materials[0].texture.has_value());
+    EXPECT_EQ(scene.materials[0].texture, nullptr);
     EXPECT_EQ(scene.lighting.ambient, glm::vec3(1.0f));
     ASSERT_EQ(scene.lighting.lights.size(), 2u);
     EXPECT_EQ(scene.lighting.lights[0].position, glm::vec3(2, 2, 2));

@@ -158,12 +158,13 @@ void refuse_unless_regular_or_new(const fs::path& path) {
                                    "outputs are written only to regular files or new paths");
 }
 
-void write_whole(const fs::path& path, const unsigned char* data, std::size_t size) {
+// `what` starts the message of a failed write ("cannot write PNG").
+void write_whole(const fs::path& path, const unsigned char* data, std::size_t size, const char* what) {
     refuse_unless_regular_or_new(path);
     make_parent(path);
     Temporary tmp(path);
     if (const int why = tmp.write_all_and_close(data, size); why != 0)
-        throw Error(path.string(), std::string("cannot write: ") + std::strerror(why));
+        throw Error(path.string(), std::string(what) + ": " + std::strerror(why));
     if (const int why = tmp.rename_to(path); why != 0) {
         std::error_code ignored;
         if (fs::is_directory(path, ignored)) throw Error(path.string(), "cannot write: is a folder");
@@ -329,7 +330,7 @@ void write_png(const Image& image, const fs::path& path) {
     if (stbi_write_png_to_func(put, &bytes, image.width, image.height, 3, image.pixels.data(),
                                image.width * 3) == 0)
         throw Error(path.string(), "cannot write PNG: the encoder failed");
-    write_whole(path, bytes.data(), bytes.size());
+    write_whole(path, bytes.data(), bytes.size(), "cannot write PNG");
 }
 
 Image decode_image(const unsigned char* data, std::size_t size, const std::string& name,
@@ -406,7 +407,7 @@ Image read_image(const fs::path& path, long long max_pixels) {
 }
 
 void write_text_file(const std::string& text, const fs::path& path) {
-    write_whole(path, reinterpret_cast<const unsigned char*>(text.data()), text.size());
+    write_whole(path, reinterpret_cast<const unsigned char*>(text.data()), text.size(), "cannot write");
 }
 
 }  // namespace motor

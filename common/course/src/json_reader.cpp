@@ -19,6 +19,23 @@ std::string fmt(float v) {
     return out.str();
 }
 
+// The line of the first number in `text` spelled as the one `message` quotes ("number
+// overflow parsing '1e400'"), or 0.
+int line_of_quoted_number(const std::string& text, const std::string& message) {
+    const auto open = message.find('\''), close = message.rfind('\'');
+    if (open == std::string::npos || close <= open + 1) return 0;
+    const std::string number = message.substr(open + 1, close - open - 1);
+    const auto part_of_number = [](char c) {
+        return (c >= '0' && c <= '9') || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-';
+    };
+    for (std::size_t at = text.find(number); at != std::string::npos; at = text.find(number, at + 1)) {
+        const std::size_t end = at + number.size();
+        if ((at == 0 || !part_of_number(text[at - 1])) && (end == text.size() || !part_of_number(text[end])))
+            return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+    }
+    return 0;
+}
+
 }  // namespace
 
 void JsonNode::fail(const std::string& message) const {
@@ -99,6 +116,11 @@ std::string JsonNode::text() const {
 std::string JsonNode::name() const {
     std::string s = text();
     if (s.empty()) fail("expected a name, got an empty string");
+    // A name is printed in the program's lines: a newline in it forged a line of output, an
+    // escape sequence drove the terminal, and "\u0000" cut the summary line short.
+    for (const char c : s)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+            fail("expected a name without control characters (a newline, a tab, an escape, NUL), got " + shown());
     return s;
 }
 
@@ -206,11 +228,12 @@ Json parse_json(const std::string& text, const std::string& file) {
         const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + end, '\n'));
         throw Error(file, line, "not valid JSON: " + message);
     } catch (const Json::exception& e) {
-        // A number too large even for a double (1e999): nlohmann refuses it here.
+        // A number too large even for a double (1e999): nlohmann refuses it here, without a
+        // place; the line is that of the number it quotes.
         std::string message = e.what();
         if (const auto bracket = message.find("] "); bracket != std::string::npos)
             message = message.substr(bracket + 2);
-        throw Error(file, "not valid JSON: " + message);
+        throw Error(file, line_of_quoted_number(text, message), "not valid JSON: " + message);
     }
 }
 

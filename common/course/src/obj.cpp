@@ -1,8 +1,11 @@
 #include "motor/obj.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <iostream>
+#include <new>
 #include <memory>
 #include <string_view>
 #include <system_error>
@@ -24,7 +27,7 @@ std::string read_text(const fs::path& path, const std::string& name) {
     std::error_code ec;
     const fs::file_status status = fs::status(path, ec);
     if (status.type() == fs::file_type::not_found) throw Error(name, "no such file");
-    if (ec) throw Error(name, "cannot be examined: " + ec.message());
+    if (ec) throw Error(name, "cannot be examined: " + ec.message());  // a symbolic link loop
     if (fs::is_directory(status)) throw Error(name, "is a directory, not an OBJ file");
     if (!fs::is_regular_file(status)) throw Error(name, "is not a regular file");
     const std::uintmax_t size = fs::file_size(path, ec);
@@ -52,24 +55,67 @@ std::string read_text(const fs::path& path, const std::string& name) {
 // the first problem), then tinyobjloader reads the numbers and its arrays become the Mesh.
 // When the caller hands over the text (`owned`), it is freed as soon as tinyobjloader has
 // read it: for the 1.1M-triangle bunny that is 44 MB less at the peak.
-Mesh parse_text(std::string_view text, const std::string& name, std::string* owned) {
+Mesh parse_text(std::string_view text, const std::string& name, std::string* owned,
+                std::vector<std::string>& warnings) {
     std::string_view body = text;
     if (body.substr(0, 3) == "\xEF\xBB\xBF") body.remove_prefix(3);  // a UTF-8 byte order mark
-    const ObjCheck checked = validate_obj(body, name);
-    return mesh_from_tinyobj(body, checked, name, owned);
+    ObjCheck checked = validate_obj(body, name);
+    warnings = checked.warnings;
+    if (checked.skipped.empty()) return mesh_from_tinyobj(body, checked, name, owned);
+    // The statements Motor skips are made comments for tinyobjloader, which would otherwise
+    // read some of them (`vw` is its own extension, and it refuses a malformed one).
+    std::string patched(body);
+    if (owned) std::string().swap(*owned);
+    for (const std::size_t at : checked.skipped) patched[at] = '#';
+    return mesh_from_tinyobj(patched, checked, name, &patched);
 }
 // [parse_obj]
 
+void print_warnings(const std::string& name, const std::vector<std::string>& warnings) {
+    for (const std::string& w : warnings) std::cerr << name << ": warning: " << w << '\n';
+}
+
+[[noreturn]] void out_of_memory(const std::string& name, std::size_t bytes) {
+    const std::size_t mb = std::max<std::size_t>(1, (bytes + (1 << 20) - 1) >> 20);
+    throw Error(name, "not enough memory to load " + name + " (" + std::to_string(mb) + " MB)");
+}
+
 }  // namespace
 
+Mesh parse_obj(const std::string& text, const std::string& name, std::vector<std::string>& warnings) {
+    try {
+        return parse_text(text, name, nullptr, warnings);
+    } catch (const std::bad_alloc&) {
+        out_of_memory(name, text.size());
+    }
+}
+
 Mesh parse_obj(const std::string& text, const std::string& name) {
-    return parse_text(text, name, nullptr);
+    std::vector<std::string> warnings;
+    Mesh mesh = parse_obj(text, name, warnings);
+    print_warnings(name, warnings);
+    return mesh;
+}
+
+Mesh load_obj(const std::filesystem::path& path, std::vector<std::string>& warnings) {
+    const std::string name = path.string();
+    std::size_t size = 0;
+    try {
+        std::string text = read_text(path, name);
+        size = text.size();
+        return parse_text(text, name, &text, warnings);
+    } catch (const std::bad_alloc&) {
+        std::error_code ec;
+        if (size == 0) size = static_cast<std::size_t>(fs::file_size(path, ec));
+        out_of_memory(name, ec ? 0 : size);
+    }
 }
 
 Mesh load_obj(const std::filesystem::path& path) {
-    const std::string name = path.string();
-    std::string text = read_text(path, name);
-    return parse_text(text, name, &text);
+    std::vector<std::string> warnings;
+    Mesh mesh = load_obj(path, warnings);
+    print_warnings(path.string(), warnings);
+    return mesh;
 }
 
 }  // namespace motor

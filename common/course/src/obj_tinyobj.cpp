@@ -65,15 +65,20 @@ TinyObj run_tinyobjloader(std::string_view text, const std::string& name) {
 }
 
 // One corner from tinyobjloader's 0-based indices (-1 where absent), checked once more
-// against the arrays so that no later stage can read out of bounds.
-Corner to_corner(const tinyobj::index_t& index, const Mesh& mesh, const std::string& name, int line) {
-    const Corner c{index.vertex_index, index.normal_index, index.texcoord_index};
+// against the arrays so that no later stage can read out of bounds. Its normal index goes
+// through `normal_of` (the file's normals without the zero ones, -1 for those), or is
+// dropped when the file defines no normals at all.
+Corner to_corner(const tinyobj::index_t& index, const Mesh& mesh, const std::vector<int>& normal_of,
+                 const ObjCheck& checked, const std::string& name, int line) {
+    Corner c{index.vertex_index, index.normal_index, index.texcoord_index};
     const auto inside = [](int i, std::size_t size, bool optional) {
         return (optional && i == -1) || (i >= 0 && static_cast<std::size_t>(i) < size);
     };
-    if (!inside(c.position, mesh.positions.size(), false) || !inside(c.normal, mesh.normals.size(), true) ||
+    if (checked.normals_undefined) c.normal = -1;
+    if (!inside(c.position, mesh.positions.size(), false) || !inside(c.normal, normal_of.size(), true) ||
         !inside(c.uv, mesh.uvs.size(), true))
         disagree(name, line, "a corner index is out of range");
+    if (c.normal >= 0) c.normal = normal_of[static_cast<std::size_t>(c.normal)];
     return c;
 }
 
@@ -90,8 +95,10 @@ void refuse_unread(float value, ObjElement kind, std::size_t element, const ObjC
 }
 
 // The numbers tinyobjloader read, as Motor's arrays. Normals are made unit length (OBJ does
-// not require it; Mesh promises it); the validation pass refused the zero normal.
-void copy_arrays(const tinyobj::attrib_t& attrib, const ObjCheck& checked, Mesh& mesh, const std::string& name) {
+// not require it; Mesh promises it); a zero normal has no direction and is left out, and
+// `normal_of` says where each of the file's normals went (-1: left out).
+void copy_arrays(const tinyobj::attrib_t& attrib, const ObjCheck& checked, Mesh& mesh,
+                 std::vector<int>& normal_of, const std::string& name) {
     if (attrib.vertices.size() != 3 * static_cast<std::size_t>(checked.counts[obj_position]) ||
         attrib.texcoords.size() != 2 * static_cast<std::size_t>(checked.counts[obj_uv]) ||
         attrib.normals.size() != 3 * static_cast<std::size_t>(checked.counts[obj_normal]))
@@ -107,20 +114,21 @@ void copy_arrays(const tinyobj::attrib_t& attrib, const ObjCheck& checked, Mesh&
     for (std::size_t i = 0; i + 1 < t.size(); i += 2) mesh.uvs.emplace_back(t[i], t[i + 1]);
     const std::vector<float>& n = attrib.normals;
     for (std::size_t i = 0; i < n.size(); ++i) refuse_unread(n[i], obj_normal, i / 3, checked, name);
+    normal_of.assign(n.size() / 3, -1);
     for (std::size_t i = 0; i + 2 < n.size(); i += 3) {
         // In double: the square of a tiny float component would underflow to zero in float.
         const double x = n[i], y = n[i + 1], z = n[i + 2];
         const double length = std::sqrt(x * x + y * y + z * z);
-        // The validation pass refused (0, 0, 0) as it read the numbers; tinyobjloader can
-        // still round a tiny component the other way, to zero.
-        if (!(length > 0.0)) disagree(name, checked.lines[obj_normal][i / 3], "a normal of length 0");
+        // Zero as the validation pass read it (and warned), or rounded to zero by tinyobjloader.
+        if (!(length > 0.0) || checked.zero_normal[i / 3]) continue;
+        normal_of[i / 3] = static_cast<int>(mesh.normals.size());
         mesh.normals.emplace_back(x / length, y / length, z / length);
     }
 }
 
 // Every face of every shape, in file order (tinyobjloader keeps it), cut into triangles.
 void copy_faces(const std::vector<tinyobj::shape_t>& shapes, const ObjCheck& checked, Mesh& mesh,
-                const std::string& name) {
+                const std::vector<int>& normal_of, const std::string& name) {
     std::size_t triangles = 0;
     for (const ObjFace& face : checked.faces) triangles += static_cast<std::size_t>(std::max(face.corners - 2, 0));
     mesh.triangles.reserve(triangles);  // one allocation, not a doubling vector's 2× at the peak
@@ -130,8 +138,11 @@ void copy_faces(const std::vector<tinyobj::shape_t>& shapes, const ObjCheck& che
     std::size_t k = 0;                  // the face's number in the file, for its ObjFace
     for (const tinyobj::shape_t& shape : shapes) {
         std::size_t first = 0;  // the face's first corner in shape.mesh.indices
-        for (const unsigned char n : shape.mesh.num_face_vertices) {
-            if (k >= checked.faces.size() || checked.faces[k].corners != n ||
+        for (const unsigned char count : shape.mesh.num_face_vertices) {
+            // tinyobjloader keeps every corner but counts them in one byte: a face of 300
+            // corners says 44. The validation pass's count is the true one.
+            const std::size_t n = k < checked.faces.size() ? static_cast<std::size_t>(checked.faces[k].corners) : 0;
+            if (k >= checked.faces.size() || static_cast<unsigned char>(n) != count ||
                 first + n > shape.mesh.indices.size())
                 disagree(name, k < checked.faces.size() ? checked.faces[k].line : 0,
                          "they see different faces");
@@ -139,7 +150,7 @@ void copy_faces(const std::vector<tinyobj::shape_t>& shapes, const ObjCheck& che
             corners.clear();
             positions.clear();
             for (std::size_t i = 0; i < n; ++i) {
-                corners.push_back(to_corner(shape.mesh.indices[first + i], mesh, name, face.line));
+                corners.push_back(to_corner(shape.mesh.indices[first + i], mesh, normal_of, checked, name, face.line));
                 positions.push_back(mesh.positions[static_cast<std::size_t>(corners.back().position)]);
             }
             triangulate_polygon(positions, cut);
@@ -159,8 +170,9 @@ Mesh mesh_from_tinyobj(std::string_view text, const ObjCheck& checked, const std
     const TinyObj obj = run_tinyobjloader(text, name);
     if (owned) std::string().swap(*owned);  // `text` is not used after this
     Mesh mesh;
-    copy_arrays(obj.attrib, checked, mesh, name);
-    copy_faces(obj.shapes, checked, mesh, name);
+    std::vector<int> normal_of;
+    copy_arrays(obj.attrib, checked, mesh, normal_of, name);
+    copy_faces(obj.shapes, checked, mesh, normal_of, name);
     mesh.groups = checked.groups;
     return mesh;
 }

@@ -79,7 +79,9 @@ std::string quoted(std::string_view word) {
 
 // Statements of the OBJ format that chapter 01 has no use for (smoothing groups, material
 // libraries, free-form curves and surfaces). They are accepted and skipped, as tinyobjloader
-// skips them; any other keyword is refused, so a text file that is not OBJ at all is caught.
+// skips them. Any other keyword (an extension such as `vw`, a typing mistake) is skipped with
+// a warning, as the widely used loaders do; a first word that is not a keyword at all (`{`,
+// `<html>`) is refused, so a text file that is not OBJ is still caught.
 bool is_ignored_keyword(std::string_view word) {
     static constexpr std::string_view ignored[] = {
         "s",     "mtllib", "vp",       "cstype",   "deg",       "bmat",      "step",
@@ -91,6 +93,25 @@ bool is_ignored_keyword(std::string_view word) {
     return false;
 }
 
+// A letter, then letters, digits and underscores: what an OBJ statement's keyword looks like.
+bool looks_like_keyword(std::string_view word) {
+    const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
+    if (word.empty() || !letter(word[0])) return false;
+    for (char c : word)
+        if (!letter(c) && !(c >= '0' && c <= '9') && c != '_') return false;
+    return true;
+}
+
+// The harmless defects seen, each counted with the line of its first occurrence.
+struct Tally {
+    int count = 0;
+    int first_line = 0;
+    std::string first_word;
+    void add(int line, std::string_view word = {}) {
+        if (count++ == 0) first_line = line, first_word = std::string(word);
+    }
+};
+
 
 // The validation pass: reads every line, refuses the first bad one with its line number,
 // and records the groups. Not a second parser of the data: it decides yes or no, and
@@ -99,11 +120,11 @@ class Validator {
 public:
     explicit Validator(const std::string& name) : name_(name) {}
 
-    // Checks one line (1-based number `line`).
-    void check_line(int line, std::string_view text);
+    // Checks one line (1-based number `line`) that starts at byte `offset` of the text.
+    void check_line(int line, std::size_t offset, std::string_view text);
 
     // Everything learned, once the last line is checked.
-    ObjCheck finish() { return std::move(checked_); }
+    ObjCheck finish();
 
 private:
     [[noreturn]] void fail(const std::string& message) const { throw Error(name_, line_, message); }
@@ -112,7 +133,7 @@ private:
     void element(ObjElement kind);
     void corners(std::size_t at_least, const char* what);
     int resolve(std::string_view index, std::string_view corner, ObjElement kind) const;
-    unsigned corner_form(std::string_view corner) const;
+    unsigned corner_form(std::string_view corner);
     void face();
     void start_group();
     void use_material();
@@ -124,9 +145,10 @@ private:
     std::string group_name_;  // the last `g`/`o` name
     std::string material_;    // the last `usemtl` name
     bool new_run_ = true;     // a `g`, `o` or new `usemtl` came since the last face
+    Tally zero_normals_, weights_, undefined_normals_, unknown_;
 };
 
-void Validator::check_line(int line, std::string_view text) {
+void Validator::check_line(int line, std::size_t offset, std::string_view text) {
     line_ = line;
     split_words(text, words_);
     if (words_.empty() || words_[0][0] == '#') return;  // blank line or comment
@@ -148,7 +170,37 @@ void Validator::check_line(int line, std::string_view text) {
     else if (keyword == "usemtl") use_material();
     else if (keyword == "s" && words_.size() != 2) fail("'s' needs one smoothing group (a number or 'off')");
     else if (keyword == "mtllib" && words_.size() < 2) fail("'mtllib' needs a file name");
-    else if (!is_ignored_keyword(keyword)) fail("unknown keyword " + quoted(keyword));
+    else if (is_ignored_keyword(keyword)) return;
+    else if (!looks_like_keyword(keyword)) fail(quoted(keyword) + " is not an OBJ statement: is this an OBJ file?");
+    else {
+        unknown_.add(line, keyword);
+        checked_.skipped.push_back(offset + static_cast<std::size_t>(keyword.data() - text.data()));
+    }
+}
+
+ObjCheck Validator::finish() {
+    const auto at = [](const Tally& t) { return " (first on line " + std::to_string(t.first_line) + ")"; };
+    if (zero_normals_.count > 0)
+        checked_.warnings.push_back(std::to_string(zero_normals_.count) + " normal" +
+                                    (zero_normals_.count == 1 ? " is" : "s are") + " (0, 0, 0)" + at(zero_normals_) +
+                                    ": the corners that use them get normals computed from the faces");
+    if (undefined_normals_.count > 0 && checked_.counts[obj_normal] > 0)
+        throw Error(name_, undefined_normals_.first_line,
+                    "a face names normals before any 'vn' line: no normals are defined before this line");
+    if (undefined_normals_.count > 0) {
+        checked_.normals_undefined = true;
+        checked_.warnings.push_back(std::to_string(undefined_normals_.count) +
+                                    " face corners name normals but the file defines none ('vn')" +
+                                    at(undefined_normals_) + ": normals are computed from the faces");
+    }
+    if (weights_.count > 0)
+        checked_.warnings.push_back(std::to_string(weights_.count) + " vertices have a weight w other than 1" +
+                                    at(weights_) + ": ignored (w weighs rational curves, not polygons)");
+    if (unknown_.count > 0)
+        checked_.warnings.push_back(std::to_string(unknown_.count) + " statement" + (unknown_.count == 1 ? "" : "s") +
+                                    " Motor does not know skipped (first " + quoted(std::string_view(unknown_.first_word)) +
+                                    " on line " + std::to_string(unknown_.first_line) + ")");
+    return std::move(checked_);
 }
 
 // [coordinate]
@@ -174,20 +226,28 @@ double Validator::coordinate(std::string_view word) const {
 // [coordinate]
 
 // A `v`, `vt` or `vn` line: the right count of finite numbers.
+// `v x y z [w]` and `vt u [v [w]]` are the specification's forms (`v x y z r g b` an
+// exporters' one); tinyobjloader reads x, y, z and u, v (v = 0 when absent).
 void Validator::element(ObjElement kind) {
-    std::array<double, 3> xyz{};
+    std::array<double, 4> xyzw{0.0, 0.0, 0.0, 1.0};
     for (std::size_t i = 1; i < words_.size(); ++i) {
         const double value = coordinate(words_[i]);
-        if (i <= 3) xyz[i - 1] = value;
+        if (i <= 4) xyzw[i - 1] = value;
     }
     const std::size_t n = words_.size() - 1;
     const std::string found = ", found " + std::to_string(n);
-    if (kind == obj_position && n != 3 && n != 6)
-        fail("'v' needs 3 numbers (x y z) or 6 (x y z r g b)" + found);
-    if (kind == obj_uv && n != 2 && n != 3) fail("'vt' needs 2 numbers (u v) or 3 (u v w)" + found);
+    if (kind == obj_position && n != 3 && n != 4 && n != 6)
+        fail("'v' needs 3 numbers (x y z), 4 (x y z w) or 6 (x y z r g b)" + found);
+    if (kind == obj_uv && (n < 1 || n > 3)) fail("'vt' needs 1 to 3 numbers (u [v [w]])" + found);
     if (kind == obj_normal && n != 3) fail("'vn' needs 3 numbers (x y z)" + found);
-    if (kind == obj_normal && xyz[0] * xyz[0] + xyz[1] * xyz[1] + xyz[2] * xyz[2] == 0.0)
-        fail("normal (0, 0, 0) has no direction");
+    if (kind == obj_position && n == 4 && xyzw[3] != 1.0) weights_.add(line_);
+    if (kind == obj_normal) {
+        // Exporters write (0, 0, 0) for a normal they could not compute; a face using it
+        // gets a computed one instead (obj_tinyobj.cpp), as a face without a normal does.
+        const bool zero = xyzw[0] * xyzw[0] + xyzw[1] * xyzw[1] + xyzw[2] * xyzw[2] == 0.0;
+        if (zero) zero_normals_.add(line_);
+        checked_.zero_normal.push_back(zero);
+    }
     ++checked_.counts[kind];
     checked_.lines[kind].push_back(line_);
 }
@@ -218,7 +278,7 @@ int Validator::resolve(std::string_view index, std::string_view corner, ObjEleme
 
 // Checks a corner "v", "v/vt", "v//vn" or "v/vt/vn" and returns its form: bit 0 set when it
 // has a vt, bit 1 when it has a vn.
-unsigned Validator::corner_form(std::string_view corner) const {
+unsigned Validator::corner_form(std::string_view corner) {
     std::array<std::string_view, 3> part{};
     std::size_t parts = 0, start = 0;
     for (;;) {
@@ -233,7 +293,14 @@ unsigned Validator::corner_form(std::string_view corner) const {
         fail("corner " + quoted(corner) + " is malformed (the forms are v, v/vt, v//vn, v/vt/vn)");
     resolve(part[0], corner, obj_position);
     if (!part[1].empty()) resolve(part[1], corner, obj_uv);
-    if (!part[2].empty()) resolve(part[2], corner, obj_normal);
+    // Some exporters write v//vn corners in a file without a single `vn`: the normals are
+    // dropped (and computed), where a normal index out of the range of those defined stays
+    // an error.
+    if (!part[2].empty() && checked_.counts[obj_normal] == 0) {
+        undefined_normals_.add(line_);
+    } else if (!part[2].empty()) {
+        resolve(part[2], corner, obj_normal);
+    }
     return (part[1].empty() ? 0u : 1u) | (part[2].empty() ? 0u : 2u);
 }
 
@@ -256,7 +323,8 @@ void Validator::face() {
     const int n = static_cast<int>(words_.size() - 1);
     if (n > max_obj_face_corners)
         fail("a face has at most " + std::to_string(max_obj_face_corners) +
-             " corners here (tinyobjloader counts them in one byte), found " + std::to_string(n));
+             " corners here (cutting a concave one costs up to the cube of its corners), found " +
+             std::to_string(n));
     if (new_run_) {
         checked_.groups.push_back({group_name_, material_});
         new_run_ = false;
@@ -289,7 +357,10 @@ ObjCheck validate_obj(std::string_view text, const std::string& name) {
     refuse_binary(text, name);
     Validator validator(name);
     std::size_t pos = 0;
-    for (int line = 1; pos < text.size(); ++line) validator.check_line(line, next_line(text, pos));
+    for (int line = 1; pos < text.size(); ++line) {
+        const std::size_t start = pos;
+        validator.check_line(line, start, next_line(text, pos));
+    }
     ObjCheck checked = validator.finish();
     if (checked.faces.empty())
         throw Error(name, "no triangles: the file has " + how_many(checked.counts[obj_position], obj_position) +

@@ -1,9 +1,15 @@
 #include "motor/scene.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
+#include <map>
+#include <memory>
 #include <sstream>
+#include <system_error>
+#include <unordered_map>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_access.hpp>
@@ -32,15 +38,53 @@ namespace {
 fs::path resolve(const JsonNode& node, const fs::path& folder, const std::string& assets) {
     const std::string written = node.name();
     const fs::path p(written);
-    std::error_code ec;
+    // A path that is there but cannot be examined (a symbolic link loop, a folder without
+    // permission) says why, instead of "not found".
+    const auto exists = [&](const fs::path& candidate) {
+        std::error_code ec;
+        const bool found = fs::exists(candidate, ec);
+        if (ec && ec != std::errc::no_such_file_or_directory)
+            node.fail(candidate.string() + ": cannot be examined: " + ec.message());
+        return found;
+    };
     if (p.is_absolute()) {
-        if (fs::exists(p, ec)) return p;
+        if (exists(p)) return p;
         node.fail("file not found: " + written);
     }
-    if (fs::exists(folder / p, ec)) return folder / p;
-    if (fs::exists(asset_root(assets) / p, ec)) return asset_root(assets) / p;
+    if (exists(folder / p)) return folder / p;
+    if (exists(asset_root(assets) / p)) return asset_root(assets) / p;
     node.fail("file not found: " + written + " (looked in " + folder.string() + " and " +
               asset_root(assets).string() + ")");
+}
+
+/// The elements of a list of the scene, refused when there are more than `cap` (checked
+/// before any is read).
+std::vector<JsonNode> capped_elements(const JsonNode& list, std::size_t min_count, std::size_t cap,
+                                      const char* what) {
+    std::vector<JsonNode> nodes = list.elements(min_count);
+    if (nodes.size() > cap)
+        list.fail(std::to_string(nodes.size()) + " " + what + ", more than the " + std::to_string(cap) +
+                  " a scene may have");
+    return nodes;
+}
+
+/// The key for the files a scene names: the same file reached by two spellings (beside the
+/// scene and through the assets folder, or through a link) is read once.
+fs::path file_key(const fs::path& path) {
+    std::error_code ec;
+    fs::path canonical = fs::canonical(path, ec);
+    return ec ? path.lexically_normal() : canonical;
+}
+
+/// Runs `load` and puts the scene's key in front of any error it throws: an error in a mesh
+/// or texture file said which file but not which entry of the scene named it.
+template <class Load>
+auto named_by(const JsonNode& key, Load&& load) {
+    try {
+        return load();
+    } catch (const Error& e) {
+        key.fail(e.what());
+    }
 }
 
 // ---- the parts of a scene -------------------------------------------------------------
@@ -80,8 +124,10 @@ glm::mat4 read_world_to_camera(const JsonNode& n) {
     }
     if (rows.size() == 4 && glm::row(m, 3) != glm::vec4(0, 0, 0, 1))
         rows[3].fail("the last row of an affine matrix must be [0, 0, 0, 1]");
-    const float det = glm::determinant(glm::mat3(m));
-    if (!std::isfinite(det) || std::abs(det) < 1e-6f)
+    // In double: the determinant of a matrix scaled by 1e20 is 1e60, which a float holds as
+    // infinity, and the matrix was called singular.
+    const double det = glm::determinant(glm::dmat3(glm::mat3(m)));
+    if (!(std::abs(det) >= 1e-6))
         n.fail("the 3x3 part is singular (its determinant is " + std::to_string(det) + ")");
     return m;
 }
@@ -100,11 +146,25 @@ SceneCamera read_camera(const JsonNode& n, int index) {
         const glm::vec3 eye = n["eye"].vec3();
         const glm::vec3 target = n["target"].vec3();
         const glm::vec3 up = n.has("up") ? n["up"].vec3() : glm::vec3(0, 1, 0);
-        const glm::vec3 view = target - eye;
-        if (!(glm::length(view) > 1e-6f)) n["target"].fail("the target is at the eye");
-        if (!(glm::length(glm::cross(glm::normalize(view), up)) > 1e-6f))
-            n["up"].fail("up is parallel to the direction of view (or zero)");
-        camera.world_to_camera = world_to_camera(look_at_frame(eye, target, up));
+        // In double: the distance of an eye 2e19 from its target squares to infinity in float,
+        // and the direction came out zero ("up is parallel", or "missing key up" when the
+        // scene had none).
+        const glm::dvec3 view = glm::dvec3(target) - glm::dvec3(eye);
+        if (!(glm::length(view) > 1e-6)) n["target"].fail("the target is at the eye");
+        const glm::dvec3 direction = glm::normalize(view);
+        if (!(glm::length(glm::cross(direction, glm::normalize(glm::dvec3(up)))) > 1e-6)) {
+            if (n.has("up")) n["up"].fail("up is parallel to the direction of view (or zero)");
+            n.fail("the direction of view is vertical, parallel to the default up [0, 1, 0]: give \"up\"");
+        }
+        if (std::isfinite(glm::length(target - eye))) {
+            camera.world_to_camera = world_to_camera(look_at_frame(eye, target, up));
+        } else {
+            // The frame from the direction alone (a target one unit from the origin, so no
+            // length overflows), then moved to the eye.
+            CameraFrame frame = look_at_frame(glm::vec3(0.0f), glm::vec3(direction), up);
+            frame.origin = eye;
+            camera.world_to_camera = world_to_camera(frame);
+        }
     } else {
         n.fail("missing key \"world_to_camera\" (or \"eye\" and \"target\")");
     }
@@ -164,8 +224,12 @@ void read_textured_faces(const JsonNode& n, int triangles, MeshPreparation& how)
     }
 }
 
+/// The meshes a scene has read, by file (file_key()): each is read once, whatever number of
+/// entries name it, and each entry prepares its own copy.
+using MeshCache = std::map<fs::path, Mesh>;
+
 SceneObject read_object(const JsonNode& n, int index, const std::vector<SceneMaterial>& materials,
-                        const fs::path& folder, const SceneLoadOptions& options) {
+                        const fs::path& folder, const SceneLoadOptions& options, MeshCache& meshes) {
     n.only_keys({"name", "path", "normalize", "radius", "normals", "recompute_normals", "rotation",
                  "translation", "material", "textured_faces"});
     SceneObject object;
@@ -196,7 +260,11 @@ SceneObject read_object(const JsonNode& n, int index, const std::vector<SceneMat
         object.material = static_cast<int>(it - materials.begin());
     }
 
-    object.mesh = load_obj(object.path);
+    const fs::path key = file_key(object.path);
+    auto cached = meshes.find(key);
+    if (cached == meshes.end())
+        cached = meshes.emplace(key, named_by(n["path"], [&] { return load_obj(object.path); })).first;
+    object.mesh = cached->second;
     if (n.has("textured_faces"))
         read_textured_faces(n["textured_faces"], static_cast<int>(object.mesh.triangles.size()), how);
     prepare_mesh(object.mesh, how);
@@ -207,13 +275,17 @@ SceneObject read_object(const JsonNode& n, int index, const std::vector<SceneMat
 }
 
 /// Names must be unique within a list, since they are how the rest of the file refers to them.
+/// A hash of the names seen: comparing each with every earlier one made 100,000 lights take
+/// 17 s.
 template <class T>
 void check_unique_names(const std::vector<JsonNode>& nodes, const std::vector<T>& items) {
-    for (std::size_t i = 0; i < items.size(); ++i)
-        for (std::size_t j = 0; j < i; ++j)
-            if (items[i].name == items[j].name)
-                nodes[i]["name"].fail("\"" + items[i].name + "\" is already the name of " +
-                                      nodes[j].path());
+    std::unordered_map<std::string, std::size_t> first;
+    first.reserve(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        const auto [it, added] = first.try_emplace(items[i].name, i);
+        if (!added)
+            nodes[i]["name"].fail("\"" + items[i].name + "\" is already the name of " + nodes[it->second].path());
+    }
 }
 
 }  // namespace
@@ -252,32 +324,51 @@ Scene parse_scene(const std::string& text, const std::string& name, const fs::pa
     // The cheap checks first (lights, cameras), so a mistake there is found before any file is
     // read.
     if (root.has("lights")) {
-        const auto nodes = root["lights"].elements();
+        const auto nodes = capped_elements(root["lights"], 0, max_scene_lights, "lights");
         for (const JsonNode& n : nodes) scene.lighting.lights.push_back(read_light(n));
         check_unique_names(nodes, scene.lighting.lights);
     }
-    const auto camera_nodes = root["cameras"].elements(1);
+    const auto camera_nodes = capped_elements(root["cameras"], 1, max_scene_cameras, "cameras");
     for (std::size_t i = 0; i < camera_nodes.size(); ++i)
         scene.cameras.push_back(read_camera(camera_nodes[i], static_cast<int>(i)));
 
-    const auto material_nodes = root["materials"].elements(1);
+    const auto material_nodes = capped_elements(root["materials"], 1, max_scene_materials, "materials");
     for (const JsonNode& n : material_nodes)
         scene.materials.push_back(read_material(n, folder, options.assets));
     check_unique_names(material_nodes, scene.materials);
 
-    const auto mesh_nodes = root["meshes"].elements(1);
-    for (std::size_t i = 0; i < mesh_nodes.size(); ++i)
+    const auto mesh_nodes = capped_elements(root["meshes"], 1, max_scene_meshes, "meshes");
+    MeshCache meshes;
+    std::size_t triangles = 0;
+    for (std::size_t i = 0; i < mesh_nodes.size(); ++i) {
         scene.objects.push_back(
-            read_object(mesh_nodes[i], static_cast<int>(i), scene.materials, folder, options));
+            read_object(mesh_nodes[i], static_cast<int>(i), scene.materials, folder, options, meshes));
+        // Every entry holds its own prepared copy, so the copies are what is bounded.
+        triangles += scene.objects.back().mesh.triangles.size();
+        if (triangles > max_scene_triangles)
+            mesh_nodes[i].fail("the meshes so far have " + std::to_string(triangles) + " triangles, more than the " +
+                               std::to_string(max_scene_triangles) + " a scene may have");
+    }
 
-    for (SceneMaterial& m : scene.materials)
-        if (!m.texture_path.empty()) m.texture = load_texture(m.texture_path);
+    // Each texture file is read once and shared by every material that names it.
+    std::map<fs::path, std::shared_ptr<const Texture>> textures;
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+        SceneMaterial& m = scene.materials[i];
+        if (m.texture_path.empty()) continue;
+        std::shared_ptr<const Texture>& shared = textures[file_key(m.texture_path)];
+        if (!shared)
+            shared = named_by(material_nodes[i]["texture"],
+                              [&] { return std::make_shared<const Texture>(load_texture(m.texture_path)); });
+        m.texture = shared;
+    }
     return scene;
 }
 
 Scene load_scene(const fs::path& file, const SceneLoadOptions& options) {
     std::error_code ec;
     const fs::file_status status = fs::status(file, ec);
+    if (ec && status.type() != fs::file_type::not_found)
+        throw Error(file.string(), "cannot be examined: " + ec.message());  // a symbolic link loop
     if (!fs::exists(status)) throw Error(file.string(), "scene file not found");
     if (fs::is_directory(status)) throw Error(file.string(), "is a folder, not a scene file");
     // Checked before the file is opened: reading a FIFO blocks for ever, /dev/zero never ends.
@@ -286,9 +377,10 @@ Scene load_scene(const fs::path& file, const SceneLoadOptions& options) {
         throw Error(file.string(), "is " + std::to_string(size) + " bytes, more than the " +
                                        std::to_string(max_scene_file_bytes) + " a scene file may have");
     std::ifstream in(file, std::ios::binary);
-    if (!in) throw Error(file.string(), "cannot be read");
+    if (!in) throw Error(file.string(), std::string("cannot be read: ") + std::strerror(errno));
     std::ostringstream text;
     text << in.rdbuf();
+    if (in.bad()) throw Error(file.string(), std::string("cannot be read: ") + std::strerror(errno));
     const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
     return parse_scene(text.str(), file.string(), folder, options);
 }

@@ -35,12 +35,20 @@ struct ObjCheck {
     std::array<std::vector<int>, 3> lines;  ///< the line of each `v`, `vt`, `vn`, for messages
     std::vector<ObjFace> faces;             ///< every `f`, in file order
     std::vector<Group> groups;              ///< the runs of faces, in file order
+    std::vector<bool> zero_normal;          ///< per `vn`: true for (0, 0, 0), which has no direction
+    bool normals_undefined = false;  ///< faces name normals and the file defines none: dropped
+    std::vector<std::size_t> skipped;       ///< byte offset of each statement Motor does not know
+    std::vector<std::string> warnings;      ///< one line per kind of harmless defect, with its count
 };
 
 /// Checks a whole OBJ text (without its byte order mark): binary data, keywords, numbers
 /// (finite as a float), corner forms and indices (1-based or negative, naming an element
-/// defined on an earlier line), corner counts (3 to max_obj_face_corners), and at least one
-/// face. Throws motor::Error naming `name` and the line of the first problem.
+/// defined on an earlier line), corner counts (at least 3), and at least one face. Throws
+/// motor::Error naming `name` and the line of the first problem.
+/// What real exporters write and the widely used loaders accept is accepted, with one line
+/// in ObjCheck::warnings per kind: a `vn 0 0 0` (the corners using it get computed normals),
+/// faces naming normals in a file that defines none (their normals are computed), a `v`
+/// with a weight w other than 1 (ignored), and a statement Motor does not know (skipped).
 ObjCheck validate_obj(std::string_view text, const std::string& name);
 
 }  // namespace motor

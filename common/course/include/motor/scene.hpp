@@ -15,6 +15,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,7 +52,8 @@ struct SceneMaterial {
     std::string name;                    ///< how meshes refer to it
     Material material;                   ///< κ_A, κ_D, κ_E, ρ
     std::filesystem::path texture_path;  ///< empty when the material has no texture
-    std::optional<Texture> texture;      ///< the texture, read at load
+    /// The texture, read at load; materials that name the same file share one.
+    std::shared_ptr<const Texture> texture;
 };
 
 /// A camera of the scene.
@@ -84,6 +86,18 @@ struct SceneLoadOptions {
     std::string mesh;    ///< when not empty, every mesh of the scene is read from this file instead
 };
 
+/// The most lights a scene may have: every light is evaluated at every shaded pixel.
+inline constexpr std::size_t max_scene_lights = 256;
+/// The most materials a scene may have.
+inline constexpr std::size_t max_scene_materials = 1024;
+/// The most mesh entries a scene may have (each distinct OBJ file is read once).
+inline constexpr std::size_t max_scene_meshes = 1024;
+/// The most cameras a scene may have.
+inline constexpr std::size_t max_scene_cameras = 1024;
+/// The most triangles all the mesh entries of a scene may hold together (8 Mi, about 600 MB
+/// prepared): each entry keeps its own prepared copy of its mesh.
+inline constexpr std::size_t max_scene_triangles = std::size_t{1} << 23;
+
 /// The largest scene file load_scene reads (16 MiB; the committed ones are 3 kB): a wrong
 /// path (a mesh, a disk image) is refused before it is read.
 inline constexpr std::uintmax_t max_scene_file_bytes = std::uintmax_t{16} << 20;
@@ -92,7 +106,10 @@ inline constexpr std::uintmax_t max_scene_file_bytes = std::uintmax_t{16} << 20;
 /// then in the assets folder. Throws motor::Error naming the file and the key's path in it
 /// (e.g. `report.json: lights[1].color: expected 3 numbers`) for an unknown key, a value of
 /// the wrong type or out of range, a number too large for a float, a reference to a
-/// material that does not exist, no camera; errors from the mesh and texture files pass through.
+/// material that does not exist, no camera, more lights, materials, meshes, cameras or
+/// triangles than the caps above; an error in a mesh or texture file is given with the key
+/// that named it (`scene.json: meshes[0].path: bunny.obj:12: ...`). Each distinct mesh and
+/// texture file is read once, however many entries name it.
 Scene load_scene(const std::filesystem::path& file, const SceneLoadOptions& options = {});
 
 /// The same from JSON text already in memory; `name` is used in messages and `folder` is
