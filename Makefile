@@ -24,10 +24,10 @@ help:
 	@echo "make test-asan    the same with AddressSanitizer and UndefinedBehaviorSanitizer"
 	@echo "make report       the HTML report (Doxygen) in $(BUILD)/report/html: chapters, figures, recorded results, reference"
 	@echo "make report-results  run the benchmark again, record it in docs/results/, then make report"
-	@echo "make grade        run the graded suites, print points per chapter, write $(BUILD)/grade/results.json (CHAPTER=04: one)"
+	@echo "make grade        run the graded suites, print points per chapter, write $(BUILD)/grade/results.json (CHAPTER=04: one; SUBMISSION=dir: a student's tree)"
 	@echo "make starter      CHAPTER=04 DEST=dir (or FROM=04): a copy with the solutions replaced by stubs"
 	@echo "make mistakes     the pictures of the classic mistakes, out/chapter-NN/mistake_*.png"
-	@echo "make starter-check strip each chapter in turn in a copy and check its grade drops (docs/grading.md)"
+	@echo "make starter-check strip each chapter in turn in a copy and grade it as a student sees it (docs/grading.md)"
 	@echo "make bench        run time against error: one CSV row per variant, and the plot (out/bench/)"
 	@echo "make micro-bench  Google Benchmark of each pipeline stage on the bunny (Release)"
 	@echo "make fuzz         libFuzzer on the OBJ, scene and PNG readers, FUZZ_SECONDS=60 each (clang, build-fuzz/)"
@@ -69,12 +69,12 @@ test-asan: setup
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS) -LE "slow|gl" $(CTEST_ARGS)
 
 # The graded suites (docs/grading.md). tools/grade.py builds each chapter's suite on its own
-# (one that does not compile scores 0, the others still count). REFERENCE=dir grades each
-# chapter with dir's code for the other chapters (a starter copy names its own in
-# .motor-reference); REFERENCE=none grades the tree as it is.
+# (one that does not compile scores 0, the others still count) and grades this tree as it is.
+# From the solution tree, SUBMISSION=dir grades a student's tree, each chapter with this
+# tree's code for the other chapters, in a scratch folder under $(BUILD) (KEEP=1 keeps it).
 grade: configure
 	@python3 tools/grade.py --build $(BUILD) --jobs $(JOBS) $(if $(CHAPTER),--chapter $(CHAPTER)) \
-	  $(if $(REFERENCE),--reference $(REFERENCE))
+	  $(if $(SUBMISSION),--submission $(SUBMISSION)) $(if $(KEEP),--keep)
 
 # The pictures of the classic mistakes, into out/chapter-NN/mistake_*.png (the chapters' pages).
 mistakes: configure
@@ -87,7 +87,7 @@ starter:
 	@python3 tools/make_starter.py copy --dest $(DEST) $(if $(FROM),--from $(FROM),--chapter $(CHAPTER))
 
 starter-check: setup
-	@python3 tools/make_starter.py check --work $(BUILD)/starter-check --reference-build $(BUILD) --jobs $(JOBS) \
+	@python3 tools/make_starter.py check --work $(BUILD)/starter-check --build $(BUILD) --jobs $(JOBS) \
 	  $(if $(CHAPTER),--chapters $(CHAPTER))
 
 # The report needs the chapter programs only (they draw its figures) and shows the benchmark

@@ -11,26 +11,31 @@ Usage:
       DIR gets the project (git's files, no build folders) with chapter NN's regions
       stripped, or with --from NN those of NN and every later chapter, and without the
       files of LEFT_OUT (the fast and the reference renderer, the mistakes tool and their
-      suites), which would show the answers. DIR/.motor-reference
-      names this tree: `make grade` in the copy grades each chapter with this tree's code
-      for the other chapters (tools/grade.py --reference).
+      suites), which would show the answers. The copy names no path of this tree: `make
+      grade` in it grades it as it is, and `make grade SUBMISSION=DIR` here grades it with
+      this tree's code for the other chapters (tools/grade.py --submission).
   make_starter.py list
       the regions of each chapter (file, line, lines of code).
   make_starter.py answers [--chapters 01,04]
       searches each chapter's starter copy (made in memory) for that chapter's answers: the
       statements of its solution regions anywhere outside tests/ and the student's regions
       (answer_search.py); exits 1 when one is found.
-  make_starter.py check [--work DIR] [--jobs N] [--chapters 01,04] [--reference-build DIR]
-      the starter check (make starter-check): one copy in DIR (default build/starter-check)
-      and its build folders, reused; for each chapter in turn: rewrite the copy with that
-      chapter stripped (only the files that change, so the previous chapter's solution is
-      back), run the copy's own grading against this tree as reference
-      (it builds what changed), run the chapter's program (it must fail with one line
-      naming the missing function), and search the copy for the chapter's answers
-      (as `answers`); the stripped chapter must score below 30 of 100, every other chapter
-      100, and no answer may be found. The other chapters' graded code is then this tree's own, so
-      they are graded in this tree's build folder (--reference-build, default build/). Last, with every solution back, every chapter must score
-      100 again, graded as the tree is (no reference).
+  make_starter.py check [--work DIR] [--jobs N] [--chapters 01,04] [--build DIR]
+      the starter check (make starter-check), the student's side of each chapter: one copy
+      in DIR/src (default build/starter-check) and the grading's scratch folder DIR/grading,
+      both reused. For each chapter in turn: rewrite the copy with that chapter stripped
+      (only the files that change, so the previous chapter's solution is back); grade it
+      from this tree, as an instructor or an autograder does (grade.py --submission: the
+      stripped chapter is built in DIR/grading, the others, whose code is then this tree's,
+      in this tree's build folder --build, default build/); run the chapter's program; and
+      search the copy for the chapter's answers (as `answers`). The stripped chapter must
+      score below 30 of 100 and every other chapter 100; the summary must name every stub
+      of the chapter (file:line) and give each failed test an explanation, not a bare
+      GoogleTest line ("Failed", "Expected equality of these values:"); the program must
+      fail with one line naming a missing function; no answer may be found; and the copy
+      must name no path of this tree. Last, with every solution back, the copy's own
+      `make grade` (its tools/grade.py, the tree as it is) must give every chapter 100; it
+      runs in the grading's copy, synced to the copy byte for byte, to reuse its build.
 """
 import argparse
 import json
@@ -42,12 +47,12 @@ import sys
 import time
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from project_files import chapters as chapter_numbers, project_files, write_if_changed  # noqa: E402
+from project_files import chapters as chapter_numbers, project_files, read_tree, sync_tree, write_if_changed  # noqa: E402
 from solution_regions import MARKED_TREES, SUFFIXES, MarkerError, is_marked, regions, strip  # noqa: E402
 from answer_search import answers_in  # noqa: E402
+import grade as grading  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-REFERENCE_FILE = ".motor-reference"  # read by tools/grade.py
 PASS_MARK = 30  # a stripped chapter must score below this
 FULL_MARK = 100
 # What a starter copy leaves out, and why: the two renderers and the tool that would show a
@@ -98,6 +103,8 @@ def marked_files(root):
 def copy_project(source, dest, chapters):
     """Writes the project into `dest`, `chapters` stripped. Returns {file: regions stripped}."""
     dest.mkdir(parents=True, exist_ok=True)
+    # Copies made before starter copies stopped naming their reference tree had this note.
+    (dest / ".motor-reference").unlink(missing_ok=True)
     stripped = {}
     for pattern in LEFT_OUT:  # a copy made before a file was left out loses it now
         gone = dest / pattern
@@ -131,7 +138,6 @@ def cmd_copy(args):
     if dest == ROOT or ROOT in dest.parents and not dest.name.startswith("build"):
         sys.exit("make_starter: DEST must be outside the project (or a build* folder in it)")
     stripped = copy_project(ROOT, dest, chapters)
-    (dest / REFERENCE_FILE).write_text(f"{ROOT}\n")
     count = sum(stripped.values())
     if not count:
         sys.exit(f"make_starter: chapter(s) {', '.join(chapters)} have no solution regions")
@@ -140,9 +146,9 @@ def cmd_copy(args):
         print(f"  {name}: {n}")
     print("starter: left out (the renderers and the tool that would show the answers, and their suites: "
           "LEFT_OUT in tools/make_starter.py): " + ", ".join(sorted(LEFT_OUT)))
-    print(f"starter: build it with  make -C {dest} test  or  make -C {dest} grade CHAPTER={chapters[0]}")
-    print(f"starter: its grade takes every other chapter's code from {ROOT} ({dest / REFERENCE_FILE}; "
-          "where that tree is missing, the copy is graded as it is)")
+    print(f"starter: the student grades it as it is with  make -C {dest} grade CHAPTER={chapters[0]}")
+    print(f"starter: graded from here, each chapter with this tree's code for the others:  "
+          f"make grade SUBMISSION={dest} CHAPTER={chapters[0]}")
 
 
 def cmd_answers(args):
@@ -174,42 +180,67 @@ def cmd_list(_args):
             print(f"  {p}")
 
 
-def grade(tree, build, chapters, jobs, out, reference, reference_build=None):
-    """{chapter: (score, max)} and {chapter: the build it was graded in}: the copy's own
-    tools/grade.py over `chapters` (it builds what changed), each chapter graded with
-    `reference`'s code for the others."""
-    command = [sys.executable, str(tree / "tools" / "grade.py"), "--build", str(build),
-               "--reference", str(reference) if reference else "none",
-               "--jobs", str(jobs), "--out", str(out), "--quiet", "--timeout", "120"]
-    if len(chapters) == 1:
-        command += ["--chapter", chapters[0]]
-    if reference_build:
-        command += ["--reference-build", str(reference_build)]
-    subprocess.run(command, stdout=subprocess.DEVNULL)
+def run_grade(command, chapters, out):
+    """Runs a grade.py command writing into `out`; (its summary, {chapter: (score, max)},
+    {chapter: the build it was graded in}, results.json's tests)."""
+    done = subprocess.run(command + ["--out", str(out), "--timeout", "120"], capture_output=True, text=True)
     try:
         result = json.loads((out / "results.json").read_text())
         found, built_in = result["extra_data"]["chapters"], result["extra_data"]["built_in"]
-        return ({c: (found[c]["score"], found[c]["max_score"]) if c in found else (0, FULL_MARK) for c in chapters},
-                {c: pathlib.Path(p) for c, p in built_in.items()})
+        return (done.stdout, {c: (found[c]["score"], found[c]["max_score"]) if c in found else (0, FULL_MARK)
+                              for c in chapters},
+                {c: pathlib.Path(p) for c, p in built_in.items()}, result["tests"])
     except (OSError, ValueError, KeyError):
-        return {c: (0, FULL_MARK) for c in chapters}, {}
+        return done.stdout + done.stderr, {c: (0, FULL_MARK) for c in chapters}, {}, []
+
+
+def summary_problems(chapter, summary, tests, stubs):
+    """What the grade summary of a copy with `chapter` stripped fails to tell a student:
+    a stub it does not name (file:line), a failed test of the chapter whose first line is a
+    bare GoogleTest line, a failed test the summary does not mention."""
+    problems = [f"the summary does not name the stub {s}" for s in stubs if f"  {s}" not in summary]
+    for t in tests:
+        if not t["name"].startswith(f"chapter-{chapter} ") or t["status"] == "passed":
+            continue
+        first = (t["output"].splitlines() or [""])[0]
+        name = t["name"].split(" ", 1)[1]
+        if grading.is_bare(first):
+            problems.append(f"{t['name']} fails with no explanation, only GoogleTest's \"{first[:80]}\"")
+        elif name not in summary:
+            problems.append(f"the summary does not mention the failed test {t['name']}")
+    return problems
+
+
+def names_reference(tree):
+    """The files of `tree` that name this tree's path (a starter copy must name none)."""
+    found = []
+    for name in project_files(tree):
+        try:
+            if str(ROOT) in (tree / name).read_text(encoding="utf-8"):
+                found.append(name)
+        except (UnicodeDecodeError, OSError):
+            continue
+    return found
 
 
 def cmd_check(args):
     jobs = args.jobs
     work = pathlib.Path(args.work).resolve()
-    tree, build, out = work / "src", work / "build", work / "grade"
+    tree, scratch, out = work / "src", work / "grading", work / "grade"
+    reference_build = pathlib.Path(args.build).resolve()
     all_chapters = chapter_numbers(ROOT)
     chapters = [c.zfill(2) for c in args.chapters.split(",")] if args.chapters else all_chapters
     clock = time.monotonic()
-    print(f"starter-check: copy in {tree}, built in {build} (and {build}/grade/with-reference)")
+    print(f"starter-check: the copy in {tree}; graded from this tree (built in {reference_build} and {scratch}), "
+          "and with every solution back by its own make grade")
     failures, table = [], []
     for chapter in chapters:
         step = time.monotonic()
         copy_project(ROOT, tree, [chapter])  # only what changed is written
-        scores, built_in = grade(tree, build, all_chapters, jobs, out / f"strip-{chapter}", ROOT,
-                                 pathlib.Path(args.reference_build).resolve())
-        binary = built_in.get(chapter, build) / "bin" / f"chapter-{chapter}"
+        summary, scores, built_in, tests = run_grade(
+            [sys.executable, str(ROOT / "tools" / "grade.py"), "--build", str(reference_build), "--submission",
+             str(tree), "--work", str(scratch), "--keep", "--jobs", str(jobs)], all_chapters, out / f"strip-{chapter}")
+        binary = built_in.get(chapter, scratch / "build") / "bin" / f"chapter-{chapter}"
         program = subprocess.run([str(binary), "--out", str(work / "program-out")],
                                  capture_output=True, text=True, timeout=300) if binary.exists() else None
         err = program.stderr.strip().splitlines() if program else [f"{binary} was not built"]
@@ -221,23 +252,37 @@ def cmd_check(args):
         failures += [f"stripping chapter {chapter} changes chapter {c}" for c in changed]
         if not one_line:
             failures.append(f"chapter-{chapter} stripped: exit {program.returncode if program else '-'}, stderr {err[:3]}")
+        texts = {n: (tree / n).read_text() for n in project_files(tree) if is_marked(n)}
+        stubs = grading.stubs_left(texts, chapter)
+        unexplained = summary_problems(chapter, summary, tests, stubs)
+        failures += [f"chapter {chapter} stripped: {u}" for u in unexplained]
+        failures += [f"chapter {chapter}'s starter copy names this tree's path in {n}" for n in names_reference(tree)]
         starter, reference = starter_texts(ROOT, [chapter])
         answers = answers_in(starter, reference, chapter)
         failures += [f"chapter {chapter}'s starter copy holds its answer: {a}" for a in answers]
-        table.append((chapter, scores, err[0] if err else "", time.monotonic() - step))
+        table.append((chapter, scores, err[0] if err else "", len(stubs), len(unexplained), time.monotonic() - step))
         print(f"starter-check: chapter {chapter} stripped: {score}/{scores[chapter][1]}; every other chapter "
               f"{'100' if not changed else 'CHANGED: ' + ' '.join(changed)}; program: "
-              f"{err[0] if err else '(no message)'}; answers elsewhere in the copy: {len(answers)} "
+              f"{err[0] if err else '(no message)'}; stubs named: {len(stubs)}; failed tests without an "
+              f"explanation: {len(unexplained)}; answers elsewhere in the copy: {len(answers)} "
               f"[{time.monotonic() - step:.0f} s]")
         sys.stdout.flush()
     copy_project(ROOT, tree, [])
-    restored, _ = grade(tree, build, all_chapters, jobs, out / "restored", None)
+    step = time.monotonic()
+    # The copy's own make grade, run in the grading's copy of it (byte for byte the same tree
+    # once synced), so that it reuses that build instead of building the project once more.
+    student = scratch / "src"
+    sync_tree(student, read_tree(tree, project_files(tree)))
+    _, restored, _, _ = run_grade([sys.executable, str(student / "tools" / "grade.py"), "--build",
+                                   str(scratch / "build"), "--jobs", str(jobs), "--quiet"], all_chapters,
+                                  out / "restored")
     for c, (score, possible) in restored.items():
         if score != FULL_MARK or possible != FULL_MARK:
             failures.append(f"with every solution back chapter {c} scores {score}/{possible}")
-    print("starter-check: every solution back: " + " ".join(f"{c}:{s}" for c, (s, _) in restored.items()))
-    summary = {"chapters": {c: {"stripped": {k: v[0] for k, v in s.items()}, "message": m, "seconds": round(t)}
-                            for c, s, m, t in table},
+    print("starter-check: every solution back, the copy's own make grade: "
+          + " ".join(f"{c}:{s}" for c, (s, _) in restored.items()) + f" [{time.monotonic() - step:.0f} s]")
+    summary = {"chapters": {c: {"stripped": {k: v[0] for k, v in s.items()}, "message": m, "stubs": n,
+                                "unexplained": u, "seconds": round(t)} for c, s, m, n, u, t in table},
                "restored": {c: s for c, (s, _) in restored.items()},
                "seconds": round(time.monotonic() - clock), "failures": failures}
     (work / "starter-check.json").write_text(json.dumps(summary, indent=2) + "\n")
@@ -262,8 +307,8 @@ def main():
     p.add_argument("--work", default=str(ROOT / "build" / "starter-check"))
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     p.add_argument("--chapters", help="only these, e.g. 01,04")
-    p.add_argument("--reference-build", default=str(ROOT / "build"),
-                   help="this tree's build folder: the chapters graded on this tree's own code are graded there")
+    p.add_argument("--build", default=str(ROOT / "build"),
+                   help="this tree's build folder: the chapters whose graded code is this tree's are graded there")
     args = parser.parse_args()
     try:
         return {"copy": cmd_copy, "list": cmd_list, "answers": cmd_answers,

@@ -105,6 +105,38 @@ def has_stub(lines, name):
     return False
 
 
+def enclosing_function(lines, at):
+    """The name of the function whose body holds line `at` (a region's BEGIN marker), e.g.
+    "Framebuffer::clear" or "walk_edge": the nearest line above it, less indented, that opens
+    a parameter list (a lambda: the name it is assigned to); None when there is none."""
+    indent = len(lines[at]) - len(lines[at].lstrip())
+    for line in reversed(lines[:at]):
+        stripped = line.strip()
+        if not stripped or stripped.startswith(("//", "*", "/*", "#")) or len(line) - len(line.lstrip()) >= indent:
+            continue
+        lambda_name = re.search(r"(\w+)\s*=\s*\[[^\]]*\]\s*\(", line)
+        if lambda_name:
+            return lambda_name.group(1)
+        call = re.search(r"([A-Za-z_~][\w:~]*)\s*\(", line)
+        if call and call.group(1) not in ("if", "for", "while", "switch", "return"):
+            return call.group(1)
+        return None
+    return None
+
+
+def stubs(text, name):
+    """[(chapter, line, function)] of the regions of `text` that still hold the stub a
+    starter copy puts in a function (helpers regions excluded): `line` is the stub's own
+    line (1-based, the line motor::NotImplemented names), `function` enclosing_function()."""
+    lines = text.split("\n")
+    found = []
+    for chapter, helpers, begin, end in regions(text, name):
+        indent = BEGIN.match(lines[begin]).group(1)
+        if not helpers and lines[begin + 1:end] == [stub(indent, chapter, helpers)]:
+            found.append((chapter, begin + 2, enclosing_function(lines, begin)))
+    return found
+
+
 def without_pragmas(lines):
     """`lines` without the blank line and the pragmas strip() put in."""
     if PRAGMAS[0] in lines:

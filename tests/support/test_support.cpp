@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 #include <sys/wait.h>
@@ -35,7 +36,10 @@ fs::path failure_dir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     static std::string emptied;  // one test a process under CTest, but not when run by hand
     const std::string test = std::string(info->test_suite_name()) + "." + info->name();
-    fs::path dir = fs::path(MOTOR_TEST_OUTPUT_DIR).parent_path() / "grade" / "failures" / test;
+    const char* chosen = std::getenv("MOTOR_FAILURE_DIR");
+    const fs::path base = chosen && *chosen ? fs::path(chosen)
+                                            : fs::path(MOTOR_TEST_OUTPUT_DIR).parent_path() / "grade" / "failures";
+    const fs::path dir = base / test;
     if (emptied != test) {
         fs::remove_all(dir);
         emptied = test;
@@ -66,23 +70,22 @@ void expect_matches_golden(const Image& image, const std::string& name, GoldenTh
         const fs::path dir = failure_dir();
         write_png(image, dir / (name + ".rendered.png"));
         write_png(expected, dir / (name + ".expected.png"));
-        FAIL() << name << ": rendered " << image.width << "x" << image.height << ", expected "
-               << expected.width << "x" << expected.height << "; rendered: " << (dir / (name + ".rendered.png"))
-               << ", expected: " << (dir / (name + ".expected.png"));
+        FAIL() << name << ": the image is " << image.width << "x" << image.height << " pixels, its golden image "
+               << expected.width << "x" << expected.height << "\nimages: " << dir.string() << "/" << name
+               << ".{rendered,expected}.png";
     }
     const ImageError e = compare_images(image, expected);
     const bool ok = e.rmse <= threshold.max_rmse && e.pct_diff <= threshold.max_pct_diff;
     if (!ok) {
         const fs::path dir = failure_dir();
-        const fs::path rendered = dir / (name + ".rendered.png");
-        const fs::path wanted = dir / (name + ".expected.png");
-        const fs::path diff = dir / (name + ".diff.png");
-        write_png(image, rendered);
-        write_png(expected, wanted);
-        write_png(difference_image(image, expected), diff);
-        ADD_FAILURE() << name << ": rmse " << e.rmse << " (limit " << threshold.max_rmse
-                      << "), " << e.pct_diff << "% pixels differ (limit " << threshold.max_pct_diff
-                      << "%); rendered: " << rendered << ", expected: " << wanted << ", diff: " << diff;
+        write_png(image, dir / (name + ".rendered.png"));
+        write_png(expected, dir / (name + ".expected.png"));
+        write_png(difference_image(image, expected), dir / (name + ".diff.png"));
+        ADD_FAILURE() << std::setprecision(3) << name << ": rmse " << e.rmse << " (limit " << threshold.max_rmse
+                      << "), " << e.pct_diff
+                      << " % of the pixels differ (limit " << threshold.max_pct_diff
+                      << " %) from the golden image\nimages: " << dir.string() << "/" << name
+                      << ".{rendered,expected,diff}.png (the difference is bright where they differ)";
     }
 }
 

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "test_print.hpp"  // the values the suites compare print as numbers and names
 #include "motor/image.hpp"
 #include "motor/metrics.hpp"
 
@@ -19,7 +20,10 @@ namespace motor::test {
 void points(int n);
 
 /// The folder where a failing test of the running process leaves what a student should look
-/// at (build/grade/failures/Suite.Test/, created; emptied the first time it is asked for).
+/// at: MOTOR_FAILURE_DIR/Suite.Test/ when that is set (tools/grade.py sets it to
+/// build/grade/failures/chapter-NN, so that the images are written once, where the grade
+/// names them), else build/grade/failures/Suite.Test/; created, emptied the first time it
+/// is asked for.
 std::filesystem::path failure_dir();
 
 /// The committed assets folder.
@@ -39,8 +43,9 @@ struct GoldenThreshold {
     double max_pct_diff = 0.5;  ///< % of pixels differing by more than 1
 };
 
-/// Compares `image` with tests/golden/`name`.png under `threshold`. On failure writes the
-/// rendered, the expected and a difference image to failure_dir() and names them. With
+/// Compares `image` with tests/golden/`name`.png under `threshold`. On failure says by how
+/// much first, then writes the rendered, the expected and a difference image to
+/// failure_dir() and names that folder once. With
 /// MOTOR_UPDATE_GOLDEN=1 in the environment, writes the golden image instead (to be looked
 /// at before it is committed).
 void expect_matches_golden(const Image& image, const std::string& name,

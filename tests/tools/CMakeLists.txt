@@ -1,7 +1,19 @@
-# The solution-region tools behind starter copies and grading (tools/solution_regions.py):
-# stripping and composing every marked file of the project. Label `tools`; about 2 s.
+# The tools behind starter copies and grading (tools/solution_regions.py, grade.py,
+# make_starter.py) and what the graded suites share (tests/support/). Label `tools`.
 find_program(MOTOR_PYTHON3 python3)
+
+# What the suites' support prints (GLM values as numbers) and writes (a failed golden image's
+# one folder). Its DISABLED_ cases fail on purpose, for test_grade.py below.
+add_executable(support-print-test support_print_test.cpp)
+target_link_libraries(support-print-test PRIVATE motor_test_support GTest::gtest_main)
+target_compile_definitions(support-print-test PRIVATE GOLDEN_NAME="01_obj_loading_bunny_wireframe")
+motor_target_settings(support-print-test)
+set_target_properties(support-print-test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_test(NAME tools.support_print COMMAND support-print-test)
+set_tests_properties(tools.support_print PROPERTIES LABELS tools TIMEOUT 60)
+
 if(MOTOR_PYTHON3)
+  # Stripping and composing every marked file of the project (about 2 s).
   add_test(NAME tools.solution_regions
            COMMAND ${MOTOR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_solution_regions.py)
   set_tests_properties(tools.solution_regions PROPERTIES LABELS tools TIMEOUT 120)
@@ -14,4 +26,9 @@ if(MOTOR_PYTHON3)
   add_test(NAME tools.starter_holds_no_answers
            COMMAND ${MOTOR_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/make_starter.py answers)
   set_tests_properties(tools.starter_holds_no_answers PROPERTIES LABELS tools TIMEOUT 120)
+  # What the grade summary makes of a failure (explanation first, one images folder, every
+  # stub named), on the failing cases of support-print-test and on made-up outputs.
+  add_test(NAME tools.grade_summary
+           COMMAND ${MOTOR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_grade.py $<TARGET_FILE:support-print-test>)
+  set_tests_properties(tools.grade_summary PROPERTIES LABELS tools TIMEOUT 120)
 endif()

@@ -73,6 +73,22 @@ class SolutionRegions(unittest.TestCase):
                 kept = sr.compose(stripped, text, stripped_chapter, name)
                 self.assertEqual(kept, stripped, name)
 
+    def test_every_stub_is_found_with_the_function_it_is_in(self):
+        # What the grade summary lists for a chapter not written yet: each stub, the line
+        # motor::NotImplemented names, and a function name read off the code above it.
+        for name, text in self.texts.items():
+            for chapter in self.chapters:
+                stripped, _ = sr.strip(text, [chapter], name)
+                lines = stripped.split("\n")
+                found = sr.stubs(stripped, name)
+                bodies = [r for r in sr.regions(text, name) if r[0] == chapter and not r[1]]
+                self.assertEqual(len(found), len(bodies), name)
+                for c, line, function in found:
+                    self.assertEqual(c, chapter)
+                    self.assertIn(f'NotImplemented("{chapter}")', lines[line - 1], name)
+                    self.assertRegex(function or "", r"^[A-Za-z_][\w:]*$", f"{name}:{line}: no function name")
+                self.assertEqual(sr.stubs(text, name), [], name)
+
     def test_a_deleted_marker_is_named(self):
         name, text = next(iter(self.texts.items()))
         chapter = sr.regions(text, name)[0][0]
