@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   cmake g++ make pkg-config      # the build
+  ccache                         # make mutants: a file written back compiles from the cache
   libtinyobjloader-dev           # OBJ parsing (chapter 01)
   libstb-dev                     # PNG out (stb_image_write) and texture in (stb_image)
   libglm-dev                     # vectors and matrices

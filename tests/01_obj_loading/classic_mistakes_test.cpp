@@ -1,6 +1,6 @@
 // Chapter 01's classic mistakes, one named test each. Each test holds the loader to a
-// hand-computed answer and feeds the mistaken reading into the same check, which must
-// refuse it: a check that a wrong loader would pass proves nothing.
+// hand-computed answer. The mistakes themselves are tests/mutants/chapter-01.toml: `make
+// mutants` makes each in the solution and checks that these tests fail.
 
 #include <array>
 #include <sstream>
@@ -25,7 +25,7 @@ std::string show(const Corners& c) {
     return s.str();
 }
 
-/// The check both the loader and the mistake go through: the triangle has these corners.
+/// The triangle has these corners.
 ::testing::AssertionResult names_positions(const Corners& actual, const Corners& expected, const char* face) {
     if (actual == expected) return ::testing::AssertionSuccess();
     return ::testing::AssertionFailure() << "face \"" << face << "\": 0-based positions " << show(actual)
@@ -44,8 +44,6 @@ TEST(ClassicMistakes, ObjIndicesOffByOne) {
     const Corners expected{1, 2, 3};
     EXPECT_TRUE(names_positions(positions_of(mesh.triangles[0]), expected, "f 2 3 4"));
     EXPECT_EQ(mesh.positions[static_cast<std::size_t>(mesh.triangles[0].corners[0].position)], glm::vec3(1, 0, 0));
-    // The mistake: the file's numbers used as they are.
-    EXPECT_FALSE(names_positions(Corners{2, 3, 4}, expected, "f 2 3 4"));
 }
 
 // A negative index counts back from the face's own line (−1 is the last vertex defined so
@@ -57,8 +55,6 @@ TEST(ClassicMistakes, ObjNegativeIndicesCountFromTheFaceLine) {
     ASSERT_EQ(mesh.triangles.size(), 2u);
     EXPECT_TRUE(names_positions(positions_of(mesh.triangles[0]), Corners{0, 1, 2}, "first f -3 -2 -1"));
     EXPECT_TRUE(names_positions(positions_of(mesh.triangles[1]), Corners{1, 2, 3}, "second f -3 -2 -1"));
-    // The mistake: counted back from the end of the file (4 vertices), both faces are the last three.
-    EXPECT_FALSE(names_positions(Corners{1, 2, 3}, Corners{0, 1, 2}, "first f -3 -2 -1"));
 }
 
 // OBJ's v grows upward (v = 0 is the bottom of the image), and so does Motor's uv: the
@@ -74,8 +70,5 @@ TEST(ClassicMistakes, ObjUvStoredAsWrittenNotVFlipped) {
     };
     EXPECT_TRUE(stored_as_written(mesh.uvs)) << "uv 0 is (" << mesh.uvs[0].x << ", " << mesh.uvs[0].y
                                              << "), expected (0.25, 0.125) as in the file";
-    std::vector<glm::vec2> flipped = mesh.uvs;
-    for (glm::vec2& uv : flipped) uv.y = 1.0f - uv.y;
-    EXPECT_FALSE(stored_as_written(flipped));
     EXPECT_EQ(mesh.triangles[0].corners[1].uv, 1);
 }

@@ -62,7 +62,7 @@ TEST(ObjBunny, CountsAndGroups) {
 }
 
 TEST(ObjBunny, SameDataAsAnIndependentReader) {
-    motor::test::points(5);
+    motor::test::points(3);
     const motor::Mesh mesh = motor::load_obj(motor::test::asset("meshes/bunny.obj"));
     const PlainMesh plain = read_bunny_plainly();
     ASSERT_EQ(plain.v.size(), 1839u);  // the independent reader itself sees the whole file

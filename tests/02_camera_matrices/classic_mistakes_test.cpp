@@ -1,9 +1,11 @@
 // Chapter 02's classic mistakes, one named test each. Each test holds eq. (1) to a
-// hand-computed answer (in double, from the frame's axes) and feeds the mistaken matrix
-// into the same check, which must refuse it.
+// hand-computed answer (in double, from the frame's axes). The mistakes themselves are
+// tests/mutants/chapter-02.toml: `make mutants` makes each in the solution and checks that
+// these tests fail.
 
 #include <cmath>
 #include <sstream>
+#include <string>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -37,7 +39,7 @@ glm::dvec3 in_camera(const CameraFrame& f, const glm::dvec3& p) {
     return {glm::dot(d, glm::dvec3(f.right)), glm::dot(d, glm::dvec3(f.up)), glm::dot(d, glm::dvec3(f.back))};
 }
 
-/// The check every matrix goes through: it maps a few world points where the frame says.
+/// The matrix maps a few world points where the frame says.
 ::testing::AssertionResult maps_like_the_frame(const glm::mat4& m, const CameraFrame& f) {
     const glm::dvec3 points[] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-2, 0.5, 4}};
     for (const glm::dvec3& p : points) {
@@ -53,14 +55,6 @@ glm::dvec3 in_camera(const CameraFrame& f, const glm::dvec3& p) {
     return ::testing::AssertionSuccess();
 }
 
-/// The 3×3 block of `m` transposed, its last column kept.
-glm::mat4 transposed_block(glm::mat4 m) {
-    const glm::mat4 copy = m;
-    for (int c = 0; c < 3; ++c)
-        for (int r = 0; r < 3; ++r) m[c][r] = copy[r][c];
-    return m;
-}
-
 }  // namespace
 
 // Eq. (1) puts the camera's axes in the ROWS of the rotation block (M_cᵀ). Writing them
@@ -70,29 +64,36 @@ TEST(ClassicMistakes, CameraMatrixTransposed) {
     motor::test::points(7);
     const CameraFrame f = turned_frame();
     const glm::mat4 m = motor::world_to_camera(f);
+    const glm::vec3 axes[3] = {f.right, f.up, f.back};
+    const char* names[3] = {"right", "up", "back"};
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 3; ++col)
+            EXPECT_NEAR(m[col][row], axes[row][col], 1e-6f)
+                << "row " << row << " of the rotation block must be the camera's " << names[row]
+                << " axis; m[" << col << "][" << row << "] (GLM is m[column][row]) holds " << m[col][row]
+                << ", the axis says " << axes[row][col] << (std::abs(m[col][row] - axes[col][row]) < 1e-6f
+                                                                 ? ": the axes went into the columns" : "");
     EXPECT_TRUE(maps_like_the_frame(m, f));
-    EXPECT_FALSE(maps_like_the_frame(transposed_block(m), f)) << "the check does not see a transposed block";
-    // The same mistake in look_at: camera 2's frame, rebuilt by look_at, turned the wrong way.
+    // Camera 2's frame, as frame_of() reads it from the printed matrix, maps the same way.
     const CameraFrame two = motor::frame_of(motor::report_camera(2));
     EXPECT_TRUE(maps_like_the_frame(motor::world_to_camera(two), two));
 }
 
 // The translation column is M_cᵀ·(−e), the eye's position rotated into the camera's axes,
-// not −e itself. A camera that is not turned (camera 1) hides the mistake.
+// not −e itself. A camera that is not turned (camera 1) hides the mistake; this one is turned.
 TEST(ClassicMistakes, TranslationNotRotated) {
     motor::test::points(7);
     const CameraFrame f = turned_frame();
     const glm::mat4 m = motor::world_to_camera(f);
+    const glm::vec3 axes[3] = {f.right, f.up, f.back};
+    for (int row = 0; row < 3; ++row) {
+        const float want = -glm::dot(axes[row], f.origin);
+        EXPECT_NEAR(m[3][row], want, 1e-5f)
+            << "translation row " << row << ": expected -(axis " << row << " . eye) = " << want << ", got "
+            << m[3][row] << (std::abs(m[3][row] + f.origin[row]) < 1e-5f ? " = -eye[" + std::to_string(row) +
+                                                                             "]: the eye was not rotated" : "");
+    }
     EXPECT_TRUE(maps_like_the_frame(m, f));
-    glm::mat4 unrotated = m;
-    unrotated[3] = glm::vec4(-f.origin, 1.0f);
-    EXPECT_FALSE(maps_like_the_frame(unrotated, f));
-    // Camera 1 is not turned: there both are the same, which is why the mistake survives
-    // until the first turned camera.
-    const CameraFrame one = motor::frame_of(motor::report_camera(1));
-    glm::mat4 one_unrotated = motor::world_to_camera(one);
-    one_unrotated[3] = glm::vec4(-one.origin, 1.0f);
-    EXPECT_TRUE(maps_like_the_frame(one_unrotated, one));
 }
 
 // The eye's position with the wrong sign, M_cᵀ·e instead of M_cᵀ·(−e): the world moves
@@ -102,9 +103,6 @@ TEST(ClassicMistakes, EyeTakenWithTheWrongSign) {
     const CameraFrame f = turned_frame();
     const glm::mat4 m = motor::world_to_camera(f);
     EXPECT_TRUE(maps_like_the_frame(m, f));
-    glm::mat4 wrong = m;
-    wrong[3] = glm::vec4(glm::mat3(m) * f.origin, 1.0f);
-    EXPECT_FALSE(maps_like_the_frame(wrong, f));
     // The eye itself must land on the camera's origin.
     const glm::vec4 eye = m * glm::vec4(f.origin, 1.0f);
     EXPECT_LT(glm::length(glm::vec3(eye)), 1e-5f) << "the eye lands at (" << eye.x << ", " << eye.y << ", " << eye.z << ")";
@@ -119,12 +117,6 @@ TEST(ClassicMistakes, TranslationInTheBottomRow) {
     EXPECT_TRUE(maps_like_the_frame(m, f));
     for (int row = 0; row < 3; ++row) EXPECT_EQ(m[row][3], 0.0f) << "bottom row, column " << row;
     EXPECT_EQ(m[3][3], 1.0f);
-    glm::mat4 wrong = m;
-    for (int row = 0; row < 3; ++row) {
-        wrong[row][3] = m[3][row];
-        wrong[3][row] = 0.0f;
-    }
-    EXPECT_FALSE(maps_like_the_frame(wrong, f));
 }
 
 // right = up × back, not back × up: the other order gives a left-handed frame, a mirror
@@ -140,10 +132,4 @@ TEST(ClassicMistakes, LookAtFrameLeftHanded) {
     EXPECT_NEAR(t.x, 0.0f, 1e-5f);
     EXPECT_NEAR(t.y, 0.0f, 1e-5f);
     EXPECT_LT(t.z, 0.0f) << "the target is behind the camera";
-    // The mistake, right = back × up: a mirrored frame, refused by the same check.
-    CameraFrame mirrored = f;
-    mirrored.right = glm::normalize(glm::cross(f.back, up));
-    const double det_mirrored =
-        glm::dot(glm::dvec3(glm::cross(mirrored.right, mirrored.up)), glm::dvec3(mirrored.back));
-    EXPECT_GT(std::abs(det_mirrored - 1.0), 1.0);
 }

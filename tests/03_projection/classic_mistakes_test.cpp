@@ -1,8 +1,9 @@
 // Chapter 03's classic mistakes, one named test each. Each test holds the projection to a
-// hand-computed answer and feeds the mistaken formula into the same check, which must
-// refuse it.
+// hand-computed answer. The mistakes themselves are tests/mutants/chapter-03.toml: `make
+// mutants` makes each in the solution and checks that these tests fail.
 
 #include <cmath>
+#include <random>
 
 #include <glm/geometric.hpp>
 
@@ -38,7 +39,6 @@ TEST(ClassicMistakes, DividingByZInsteadOfMinusZ) {
     const float f = motor::perspective_fov(60.0f, 1.0f, 0.1f, 100.0f).focal;
     const glm::vec3 c(0.6f, 0.3f, -2.0f);
     EXPECT_TRUE(lands_at(motor::project_point(c, f), c, f));
-    EXPECT_FALSE(lands_at({c.x * f / c.z, c.y * f / c.z}, c, f)) << "the check does not see the mistake";
     // The matrix path: its w must be −z, positive in front of the eye.
     const glm::mat4 m = motor::projection_matrix(motor::perspective_fov(60.0f, 1.0f, 0.1f, 100.0f));
     const glm::vec4 clip = m * glm::vec4(c, 1.0f);
@@ -56,9 +56,6 @@ TEST(ClassicMistakes, YNotFlippedToTheDevice) {
         motor::to_screen(glm::vec4(ndc.x * 2.0f, ndc.y * 2.0f, 0.0f, 2.0f), vp, motor::ProjectionKind::perspective);
     EXPECT_TRUE(on_the_device(v, ndc, vp));
     EXPECT_LT(v.y, vp.height / 2.0f) << "a point above the centre must be in the upper half (smaller y)";
-    motor::ScreenVertex unflipped = v;
-    unflipped.y = (ndc.y + 1.0f) / 2.0f * static_cast<float>(vp.height);
-    EXPECT_FALSE(on_the_device(unflipped, ndc, vp));
     // The corners: NDC (−1, 1), the top left, is device (0, 0).
     const motor::ScreenVertex corner =
         motor::to_screen(glm::vec4(-1.0f, 1.0f, 0.0f, 1.0f), vp, motor::ProjectionKind::orthographic);
@@ -75,11 +72,40 @@ TEST(ClassicMistakes, DepthKeyIsOneOverZNotZ) {
     for (const float z : {-0.5f, -2.0f, -7.0f}) {
         const motor::ScreenVertex v = motor::to_screen(m * glm::vec4(0.1f, 0.2f, z, 1.0f), vp, motor::ProjectionKind::perspective);
         EXPECT_NEAR(v.depth, 1.0f / -z, 1e-6f) << "camera z " << z;
-        EXPECT_GT(std::abs(-z - 1.0f / -z), 0.1f);  // the mistaken key (−z) would differ here
     }
     // Larger = nearer: the nearer of two points has the larger key.
     const auto key = [&](float z) {
         return motor::to_screen(m * glm::vec4(0, 0, z, 1), vp, motor::ProjectionKind::perspective).depth;
     };
     EXPECT_GT(key(-1.0f), key(-3.0f));
+}
+
+// A corner made by cutting an edge must lie exactly on the plane that cut it: z = −w on the
+// near plane, z = w on the far one. The interpolation z_in + t·(z_out − z_in) rounds, and
+// left as it is the corner sits a hair outside about half the time: the next stage then
+// sees a corner outside the volume it was just clipped to (and clipping again would cut
+// again). Random triangles through both planes: every new corner must be on one of them.
+TEST(ClassicMistakes, ClippedCornerNotSnappedOntoThePlane) {
+    motor::test::points(2);
+    std::mt19937 random(2022);
+    std::uniform_real_distribution<float> xy(-3.0f, 3.0f), z(-120.0f, 2.0f);
+    const glm::mat4 m = motor::projection_matrix(motor::perspective_fov(60.0f, 1.0f, 0.1f, 100.0f));
+    int cut_corners = 0;
+    for (int n = 0; n < 2000; ++n) {
+        std::array<glm::vec4, 3> clip;
+        for (glm::vec4& c : clip) c = m * glm::vec4(xy(random), xy(random), z(random), 1.0f);
+        const motor::ClippedPolygon polygon = motor::clip_triangle(clip);
+        for (int k = 0; k < polygon.count; ++k) {
+            const motor::ClipVertex& v = polygon.corners[k];
+            const bool original = v.bary == glm::vec3(1, 0, 0) || v.bary == glm::vec3(0, 1, 0) || v.bary == glm::vec3(0, 0, 1);
+            if (original) continue;
+            ++cut_corners;
+            ASSERT_TRUE(v.clip.z == -v.clip.w || v.clip.z == v.clip.w)
+                << "triangle " << n << ", corner " << k << " (made by a cut, weights " << v.bary.x << ", " << v.bary.y
+                << ", " << v.bary.z << "): z = " << v.clip.z << ", w = " << v.clip.w << ", so z + w = " << v.clip.z + v.clip.w
+                << " and z - w = " << v.clip.z - v.clip.w << "; a cut corner must be put exactly on its plane "
+                << "(z = -w on the near plane, z = w on the far one)";
+        }
+    }
+    EXPECT_GT(cut_corners, 500) << "the random triangles should cross the planes often";
 }

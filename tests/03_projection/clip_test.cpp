@@ -279,7 +279,7 @@ double area_of(const motor::ClippedPolygon& p, const Tri& t) {
 }  // namespace
 
 TEST(Clip, RandomTrianglesKeepTheInvariantsAndTheArea) {
-    motor::test::points(5);
+    motor::test::points(3);
     std::mt19937 rng(1234);
     std::uniform_real_distribution<float> coord(-4.0f, 4.0f), depth(-150.0f, 6.0f);
     int cut = 0, empty = 0;

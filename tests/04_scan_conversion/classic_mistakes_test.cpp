@@ -1,6 +1,7 @@
-// Chapter 04's classic mistakes, one named test each. Each test holds the scan converter
-// or the depth buffer to an independent answer (hand-computed pixels, a ray cast in double)
-// and feeds the mistaken version into the same check, which must refuse it.
+// Chapter 04's classic mistakes, one named test each. Each test holds the student's scan
+// converter or depth buffer to an independent answer (hand-computed pixels, a ray cast in
+// double). The mistakes themselves are tests/mutants/chapter-04.toml: `make mutants` makes
+// each in the solution and checks that these tests fail.
 
 #include <cmath>
 #include <functional>
@@ -34,23 +35,6 @@ using ch04::Tri;
     return ::testing::AssertionSuccess();
 }
 
-/// A mistaken fill: a centre is covered when it is inside or on every edge (inclusive) or
-/// strictly inside every edge (exclusive); no top-left rule.
-void naive_fill(const Tri& t, int w, int h, bool inclusive, std::vector<int>& hits) {
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const glm::dvec2 p(x + 0.5, y + 0.5);
-            double e[3];
-            for (int k = 0; k < 3; ++k) {
-                const glm::dvec2 a(t[k]), b(t[(k + 1) % 3]);
-                e[k] = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
-            }
-            const bool in_pos = inclusive ? (e[0] >= 0 && e[1] >= 0 && e[2] >= 0) : (e[0] > 0 && e[1] > 0 && e[2] > 0);
-            const bool in_neg = inclusive ? (e[0] <= 0 && e[1] <= 0 && e[2] <= 0) : (e[0] < 0 && e[1] < 0 && e[2] < 0);
-            if (in_pos || in_neg) ++hits[static_cast<std::size_t>(y) * w + x];
-        }
-}
-
 }  // namespace
 
 // Two triangles sharing the diagonal of an 8 × 8 square: the centres (i+½, i+½) lie exactly
@@ -64,13 +48,8 @@ TEST(ClassicMistakes, FillRuleGapsOrDoubleHitsOnSharedEdges) {
     std::vector<int> hits(n * n, 0);
     ASSERT_TRUE(ch04::add_hits(lower, n, n, hits));
     ASSERT_TRUE(ch04::add_hits(upper, n, n, hits));
-    EXPECT_TRUE(each_pixel_once(hits, n, n));
-    for (const bool inclusive : {true, false}) {
-        std::vector<int> naive(n * n, 0);
-        naive_fill(lower, n, n, inclusive, naive);
-        naive_fill(upper, n, n, inclusive, naive);
-        EXPECT_FALSE(each_pixel_once(naive, n, n)) << (inclusive ? "inclusive" : "exclusive") << " fill not caught";
-    }
+    EXPECT_TRUE(each_pixel_once(hits, n, n))
+        << "with the top-left rule, a centre on the shared diagonal belongs to exactly one of the two triangles";
 }
 
 // "Nothing drawn" must be the farthest key of all, −∞ (larger = nearer): then any surface,
@@ -94,61 +73,30 @@ TEST(ClassicMistakes, DepthBufferClearedToTheWrongValue) {
     motor::Framebuffer fb(3, 2);
     std::fill(fb.depth.begin(), fb.depth.end(), 0.5f);  // something drawn before
     fb.clear();
-    EXPECT_TRUE(accepts_any_surface(fb));
-    for (const float wrong : {0.0f, std::numeric_limits<float>::infinity(), 1.0f}) {
-        motor::Framebuffer mistaken(3, 2);
-        std::fill(mistaken.depth.begin(), mistaken.depth.end(), wrong);
-        EXPECT_FALSE(accepts_any_surface(mistaken)) << "cleared to " << wrong;
-    }
+    EXPECT_TRUE(accepts_any_surface(fb)) << "clear() must set every depth to -infinity, the farthest key of all";
+    fb.color.assign(fb.color.size(), glm::vec3(0.3f));
+    fb.clear(glm::vec3(0.25f, 0.5f, 1.0f));
+    for (std::size_t i = 0; i < fb.color.size(); ++i)
+        ASSERT_EQ(fb.color[i], glm::vec3(0.25f, 0.5f, 1.0f))
+            << "pixel " << i << " keeps the last frame's colour after clear(background)";
 }
 
-// Larger key = nearer. Two squares over the same pixels, keys 0.5 (near) and 0.25 (far),
-// drawn in both orders: the near one must win both times. The comparison the wrong way
-// round keeps the far one whenever it comes second... or first.
+// Larger key = nearer (the key is 1/z). Two fragments on one pixel, keys 0.5 (near) and
+// 0.25 (far), offered in both orders straight to depth_test(), so no fill rule is involved:
+// the near one must be accepted and stored both times, and the far one refused after it.
 TEST(ClassicMistakes, DepthComparedTheWrongWay) {
     motor::test::points(4);
-    using DepthTest = std::function<bool(motor::Framebuffer&, int, int, float)>;
-    const auto draw_both = [](bool near_first, const DepthTest& test) {
-        motor::Framebuffer fb(4, 4);
-        const auto square = [&](float key, glm::vec3 colour) {
-            for (const Tri& t : {Tri{glm::vec2(0, 0), glm::vec2(4, 4), glm::vec2(0, 4)},
-                                 Tri{glm::vec2(0, 0), glm::vec2(4, 0), glm::vec2(4, 4)}}) {
-                std::array<motor::ScreenVertex, 3> v = ch04::screen(t);
-                for (auto& c : v) c.depth = key;
-                motor::EdgeBuffer edges;
-                motor::scan_triangle(v, ch04::unit_bary, motor::Viewport{4, 4}, {}, edges, [&](const motor::Fragment& f) {
-                    if (test(fb, f.x, f.y, f.depth)) fb.color[fb.index(f.x, f.y)] = colour;
-                });
-            }
-        };
-        if (near_first) {
-            square(0.5f, {1, 0, 0});
-            square(0.25f, {0, 0, 1});
-        } else {
-            square(0.25f, {0, 0, 1});
-            square(0.5f, {1, 0, 0});
-        }
-        return fb;
-    };
-    const auto near_wins = [&](const DepthTest& test) -> ::testing::AssertionResult {
-        for (const bool near_first : {true, false}) {
-            const motor::Framebuffer fb = draw_both(near_first, test);
-            for (std::size_t i = 0; i < fb.color.size(); ++i)
-                if (fb.color[i] != glm::vec3(1, 0, 0))
-                    return ::testing::AssertionFailure() << "pixel " << i << " shows the far square (key 0.25) "
-                                                         << (near_first ? "drawn after" : "drawn before") << " the near one (0.5)";
-        }
-        return ::testing::AssertionSuccess();
-    };
-    EXPECT_TRUE(near_wins([](motor::Framebuffer& fb, int x, int y, float k) { return fb.depth_test(x, y, k); }));
-    EXPECT_FALSE(near_wins([](motor::Framebuffer& fb, int x, int y, float k) {
-        float& stored = fb.depth[fb.index(x, y)];
-        if (stored == -std::numeric_limits<float>::infinity() || k < stored) {  // "less": the wrong way here
-            stored = k;
-            return true;
-        }
-        return false;
-    }));
+    for (const bool near_first : {true, false}) {
+        motor::Framebuffer fb(1, 1);
+        const float first = near_first ? 0.5f : 0.25f, second = near_first ? 0.25f : 0.5f;
+        SCOPED_TRACE(near_first ? "near fragment (key 0.5) first, then the far one (0.25)"
+                                : "far fragment (key 0.25) first, then the near one (0.5)");
+        ASSERT_TRUE(fb.depth_test(0, 0, first)) << "a cleared pixel must accept any key";
+        ASSERT_EQ(fb.depth[0], first) << "an accepted key must be stored";
+        EXPECT_EQ(fb.depth_test(0, 0, second), !near_first)
+            << "key " << second << " against a stored " << first << ": the larger key is the nearer surface";
+        EXPECT_EQ(fb.depth[0], 0.5f) << "the pixel must end up holding the near key, 0.5";
+    }
 }
 
 // The depth key 1/z is affine on the screen; z is not. A steep triangle seen in
@@ -187,17 +135,10 @@ TEST(ClassicMistakes, OneOverZInterpolatedWrongly) {
 
     motor::RasterOptions exact;
     exact.subpixel_bits = -1;  // no snapping: the ray cast sees the same triangle
-    Keys drawn, affine_z;
+    Keys drawn;
     motor::EdgeBuffer edges;
-    std::array<motor::ScreenVertex, 3> s;
-    for (int k = 0; k < 3; ++k) s[k] = motor::to_screen(clip[k], vp, motor::ProjectionKind::perspective);
-    exact.interpolation = motor::Interpolation::affine;  // screen-space weights for the mistake
-    motor::draw_triangle(clip, motor::ProjectionKind::perspective, vp, exact, edges, [&](const motor::Fragment& f) {
-        drawn[{f.x, f.y}] = f.depth;
-        // The mistake: z = −w interpolated with the screen's weights, then inverted.
-        const double z = f.bary.x / s[0].inv_w + f.bary.y / s[1].inv_w + f.bary.z / s[2].inv_w;
-        affine_z[{f.x, f.y}] = 1.0 / z;
-    });
-    EXPECT_TRUE(matches_ray_cast(drawn));
-    EXPECT_FALSE(matches_ray_cast(affine_z));
+    motor::draw_triangle(clip, motor::ProjectionKind::perspective, vp, exact, edges,
+                         [&](const motor::Fragment& f) { drawn[{f.x, f.y}] = f.depth; });
+    EXPECT_TRUE(matches_ray_cast(drawn)) << "the key 1/z is affine on the screen: its plane through the three "
+                                            "corners' keys, evaluated at the pixel centre, is exact";
 }

@@ -56,6 +56,29 @@ Framebuffer draw_in_order(const std::vector<std::array<glm::vec3, 3>>& tris, con
 
 }  // namespace
 
+// Two copies of one triangle at the same depth, drawn one after the other: every key ties.
+// framebuffer.hpp promises that a tie keeps what was drawn first (the test is "nearer",
+// strictly), so each covered pixel shows the first copy, in both orders; with >= the second
+// copy would win every pixel, and the picture would depend on the mesh's triangle order.
+TEST(Depth, EqualKeysKeepTheFirstDrawn) {
+    test::points(2);
+    const std::array<glm::vec3, 3> tri{glm::vec3(-1, -1, -3), glm::vec3(1, -1, -3), glm::vec3(0, 1, -3)};
+    for (const std::vector<int>& order : {std::vector<int>{0, 1}, std::vector<int>{1, 0}}) {
+        const Framebuffer fb = draw_in_order({tri, tri}, order, 16, 16);
+        int covered = 0;
+        for (int y = 0; y < fb.height; ++y)
+            for (int x = 0; x < fb.width; ++x) {
+                if (!fb.covered(x, y)) continue;
+                ++covered;
+                ASSERT_EQ(fb.color[fb.index(x, y)].r, static_cast<float>(order[0] + 1))
+                    << "pixel (" << x << ", " << y << "): both copies have key " << fb.depth[fb.index(x, y)]
+                    << "; the one drawn first (triangle " << order[0] << ") must stay, but triangle " << order[1]
+                    << ", drawn second, replaced it: a tie is not nearer";
+            }
+        EXPECT_GT(covered, 20) << "the triangle should cover some pixels of the 16 x 16 device";
+    }
+}
+
 // Two pairs of overlapping triangles: one pair crossing each other (they meet along a line)
 // and one where one lies wholly in front. Either draw order gives the same colour and depth
 // in every pixel, and where both cover a pixel the one kept is the one whose analytic 1/z
@@ -92,7 +115,7 @@ TEST(Depth, OverlapDoesNotDependOnDrawOrder) {
 // The depth key interpolated at each pixel centre equals the plane through the three
 // (snapped) corners and their keys, evaluated in double there, to 1e-6 relative.
 TEST(Depth, InterpolatedKeyIsThePlaneAtPixelCentres) {
-    test::points(4);
+    test::points(3);
     const int w = 200, h = 200;
     std::mt19937 rng(64);
     double worst = 0;

@@ -177,7 +177,7 @@ void expect_fan_watertight(glm::dvec2 centre, std::uint32_t seed) {
 // 1000 triangles meeting at a pixel centre: every spoke passes through that centre, and
 // the rule must hand it, and every other pixel inside, to exactly one triangle.
 TEST(FillRule, FanAroundPixelCentreHitsEachPixelOnce) {
-    test::points(4);
+    test::points(3);
     expect_fan_watertight({200.5, 200.5}, 11);
 }
 

@@ -9,6 +9,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "motor/error.hpp"
 #include "motor/image.hpp"
 
 namespace motor {
@@ -37,10 +38,12 @@ struct Framebuffer {
     /// The depth test of report section 6.4: true, and the key stored, when `key` is nearer
     /// than what pixel (x, y) holds.
     bool depth_test(int x, int y, float key) {
+        // BEGIN SOLUTION chapter-04
         float& stored = depth[index(x, y)];
-        if (!(key > stored)) return false;
+        if (!(key > stored)) return false;  // a tie keeps what was drawn first
         stored = key;
         return true;
+        // END SOLUTION
     }
 
     /// True when something was drawn at (x, y).

@@ -21,6 +21,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "motor/error.hpp"
 #include "motor/projection.hpp"
 
 namespace motor {
@@ -255,8 +256,10 @@ struct ScreenPlane {
 /// vectors e1 = v1 − v0, e2 = v2 − v0 and 1 / their cross product (Cramer's rule).
 inline ScreenPlane screen_plane(double a0, double a1, double a2, glm::dvec2 e1, glm::dvec2 e2,
                                 double inv_area) {
+    // BEGIN SOLUTION chapter-04
     const double d1 = a1 - a0, d2 = a2 - a0;
     return {a0, (d1 * e2.y - d2 * e1.y) * inv_area, (d2 * e1.x - d1 * e2.x) * inv_area};
+    // END SOLUTION
 }
 
 /// The plane of the depth key (1/z for a perspective view, larger = nearer) over a triangle
@@ -400,6 +403,13 @@ struct ScreenPolygon {
 /// whether it is degenerate or, when culling, a back face. When the fate is drawn, `out`
 /// holds the polygon for scan_polygon(); otherwise its count is 0.
 TriangleOutcome clip_project_cull(const std::array<glm::vec4, 3>& clip, ProjectionKind kind,
+                                  const Viewport& viewport, const RasterOptions& options,
+                                  ScreenPolygon& out);
+
+/// The same for clip coordinates made by `projection`, whose near and far planes then cut
+/// far-off triangles exactly (clip_triangle(clip, projection)): what render() and the fast
+/// renderer call.
+TriangleOutcome clip_project_cull(const std::array<glm::vec4, 3>& clip, const Projection& projection,
                                   const Viewport& viewport, const RasterOptions& options,
                                   ScreenPolygon& out);
 

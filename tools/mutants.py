@@ -1,0 +1,357 @@
+#!/usr/bin/env python3
+"""The mutants: classic student mistakes applied one at a time to the solution, each of which
+a graded suite must catch.
+
+Usage: mutants.py check                 the catalogue applies and covers every region (no build)
+       mutants.py run [--chapter NN] [--only NAME] [--work DIR] [--jobs N] [--timeout S]
+       mutants.py list [--chapter NN]
+
+The catalogue is tests/mutants/chapter-NN.toml, one [[mutant]] table a mistake:
+
+    [[mutant]]
+    name = "walk-edge-from-the-bottom"           # unique in the catalogue
+    says = "walk_edge starts from the lower vertex"  # what a student would recognise
+    file = "common/course/src/raster.cpp"
+    find = '''if (b.y < a.y) std::swap(a, b);'''    # exactly once in the file, inside a
+    replace = '''if (b.y > a.y) std::swap(a, b);'''  #   solution region of chapter NN
+    fails = ["EdgeBuffer.WalksFromTheTopVertex"]  # tests that must fail (at least one)
+    # equivalent = "why no output the course observes changes"  (then it does not count)
+
+`run` copies the project into a scratch tree (WORK/src, only what changed since the last
+run, so that its build WORK/build stays incremental), checks that every chapter's suite
+passes there, then for each mutant: writes the mutated file, builds test-NN and chapter-NN,
+runs test-NN, and writes the file back. A mutant is caught when the suite loses points in
+make grade's terms (a test worth points fails, crashes or hangs) and every test it names
+fails. One line a mutant, then `mutants: caught X of Y`. Exits 1 when a mutant survives, a
+named test passes, or the catalogue does not apply.
+"""
+import argparse
+import json
+import os
+import pathlib
+import re
+import shutil
+import subprocess
+import sys
+import time
+import tomllib
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import project_files  # noqa: E402
+import solution_regions  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+CATALOGUE = ROOT / "tests" / "mutants"
+KEYS = {"name", "says", "file", "find", "replace", "fails", "equivalent", "picture"}
+MINIMUM = 80  # the catalogue's promised size (docs/grading.md)
+
+
+class CatalogueError(Exception):
+    pass
+
+
+def load(chapter=None):
+    """The mutants, in catalogue order: dicts with the keys above and `chapter`."""
+    mutants, names = [], set()
+    for path in sorted(CATALOGUE.glob("chapter-*.toml")):
+        ch = path.stem.split("-")[1]
+        if chapter and ch != chapter:
+            continue
+        try:
+            tables = tomllib.loads(path.read_text()).get("mutant", [])
+        except tomllib.TOMLDecodeError as e:
+            raise CatalogueError(f"{path.relative_to(ROOT)}: {e}")
+        for i, m in enumerate(tables):
+            where = f"{path.relative_to(ROOT)}: mutant {i + 1}"
+            missing = {"name", "says", "file", "find", "replace"} - m.keys()
+            if missing:
+                raise CatalogueError(f"{where}: missing {', '.join(sorted(missing))}")
+            if m.keys() - KEYS:
+                raise CatalogueError(f"{where}: unknown key {', '.join(sorted(m.keys() - KEYS))}")
+            if m["name"] in names:
+                raise CatalogueError(f"{where}: the name {m['name']} is taken")
+            if not m.get("fails") and "equivalent" not in m:
+                raise CatalogueError(f"{where} ({m['name']}): name the tests that must fail (fails = [...])")
+            names.add(m["name"])
+            mutants.append(dict(m, chapter=ch, fails=m.get("fails", [])))
+    return mutants
+
+
+def region_lines(name, text):
+    """[(chapter, first body line, last body line)] of a file's solution regions (0-based)."""
+    return [(ch, b + 1, e - 1) for ch, _, b, e in solution_regions.regions(text, name)]
+
+
+def locate(m, text):
+    """The 0-based line range of the mutant's `find` in `text`; raises when it is not there
+    once, or not inside a region of its chapter."""
+    at = text.find(m["find"])
+    if at < 0:
+        raise CatalogueError(f"{m['name']}: {m['file']} does not contain its find text")
+    if text.find(m["find"], at + 1) >= 0:
+        raise CatalogueError(f"{m['name']}: its find text is in {m['file']} more than once (make it longer)")
+    if m["find"] == m["replace"]:
+        raise CatalogueError(f"{m['name']}: find and replace are the same")
+    first = text.count("\n", 0, at)
+    last = first + m["find"].count("\n")
+    for ch, b, e in region_lines(m["file"], text):
+        if ch == m["chapter"] and b <= first and last <= e:
+            return first, last
+    raise CatalogueError(f"{m['name']}: {m['file']}:{first + 1} is not inside a chapter-{m['chapter']} solution region")
+
+
+def declared_tests(chapter):
+    """The 'Suite.Name' of every TEST/TEST_F in tests/NN_*/ (parameterised ones as Suite.Name)."""
+    names = set()
+    for folder in (ROOT / "tests").glob(f"{chapter}_*"):
+        for path in folder.glob("*.cpp"):
+            for suite, name in re.findall(r"^TEST(?:_F|_P)?\(\s*(\w+)\s*,\s*(\w+)\s*\)", path.read_text(), re.M):
+                names.add(f"{suite}.{name}")
+    return names
+
+
+def check(mutants):
+    """Problems of the catalogue as a whole: each mutant applies where it should and names
+    tests that exist, and every solution region has a mutant."""
+    problems, covered = [], set()
+    tests = {}
+    for m in mutants:
+        try:
+            text = (ROOT / m["file"]).read_text()
+            first, last = locate(m, text)
+            for ch, b, e in region_lines(m["file"], text):
+                if b <= first and last <= e:
+                    covered.add((m["file"], b))
+        except (CatalogueError, OSError) as e:
+            problems.append(str(e))
+        known = tests.setdefault(m["chapter"], declared_tests(m["chapter"]))
+        for t in m["fails"]:
+            if t.split("/")[0] not in known and not any(k.endswith("." + t.split(".")[-1]) for k in known if "/" in t):
+                problems.append(f"{m['name']}: no test {t} in tests/{m['chapter']}_*/")
+    for name in project_files.project_files(ROOT):
+        if not solution_regions.is_marked(name):
+            continue
+        text = (ROOT / name).read_text()
+        for ch, b, _ in region_lines(name, text):
+            if (name, b) not in covered:
+                problems.append(f"{name}:{b}: the chapter-{ch} region here has no mutant")
+    counted = sum(1 for m in mutants if "equivalent" not in m)
+    if counted < MINIMUM:
+        problems.append(f"the catalogue has {counted} mutants that count; it promises at least {MINIMUM}")
+    return problems
+
+
+def run(cmd, log, cwd=None, timeout=None):
+    with open(log, "w") as out:
+        return subprocess.run(cmd, stdout=out, stderr=subprocess.STDOUT, cwd=cwd, timeout=timeout).returncode
+
+
+def prepare(work, jobs, chapters):
+    """The scratch tree WORK/src (this tree's files) and its build, configured."""
+    src, build = work / "src", work / "build"
+    project_files.sync_tree(src, project_files.read_tree(ROOT, project_files.project_files(ROOT)))
+    if not (build / "CMakeCache.txt").exists():
+        build.mkdir(parents=True, exist_ok=True)
+        cmd = ["cmake", "-S", str(src), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release"]
+        if shutil.which("ccache"):  # a mutant's file written back compiles from the cache
+            cmd.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
+        if run(cmd, work / "configure.log") != 0:
+            sys.exit(f"mutants: cmake cannot configure the scratch tree (see {work / 'configure.log'})")
+    return src, build
+
+
+def build_chapter(build, chapter, jobs, log):
+    return run(["cmake", "--build", str(build), "-j", str(jobs), "--target", f"test-{chapter}", f"chapter-{chapter}"],
+               log) == 0
+
+
+def suite_result(build, chapter, timeout, work, only=None):
+    """Runs test-NN once: ({'Suite.Test': points} of the tests that failed, how it ended).
+    None for the failures when the run crashed or hung (no complete result file)."""
+    out = work / f"result-{chapter}.json"
+    out.unlink(missing_ok=True)
+    cmd = [str(build / "bin" / f"test-{chapter}"), f"--gtest_output=json:{out}"]
+    if only:
+        cmd.append("--gtest_filter=" + ":".join(only))
+    try:
+        code = run(cmd, work / f"run-{chapter}.log", cwd=build, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return None, "hangs"
+    if not out.exists():
+        return None, "crashes" if code != 0 else "writes no result"
+    failed = {}
+    for suite in json.loads(out.read_text())["testsuites"]:
+        for test in suite["testsuite"]:
+            if test.get("failures") or test.get("result") not in ("COMPLETED", None):
+                failed[f"{suite['name']}.{test['name']}"] = int(test.get("points", 0))
+    return failed, "exit code %d" % code
+
+
+def points_table(build, chapter, work):
+    """{'Suite.Test': points} of test-NN (MOTOR_POINTS_ONLY=1 stops each test at its points)."""
+    out = work / f"points-{chapter}.json"
+    out.unlink(missing_ok=True)
+    env = dict(os.environ, MOTOR_POINTS_ONLY="1")
+    subprocess.run([str(build / "bin" / f"test-{chapter}"), f"--gtest_output=json:{out}"], env=env, cwd=build,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=120)
+    return {f"{s['name']}.{t['name']}": int(t.get("points", 0))
+            for s in json.loads(out.read_text())["testsuites"] for t in s["testsuite"]}
+
+
+def is_test(full, name):
+    """Whether gtest's full name ('Suite.Test', or 'Prefix/Suite.Test/3' for a parameterised
+    test) is the catalogue's 'Suite.Test'."""
+    return re.fullmatch(r"(\w+/)?" + re.escape(name) + r"(/\w+)?", full) is not None
+
+
+def named_failures(build, chapter, names, timeout, work):
+    """Which of `names` fail (or crash, or hang) when each runs in a process of its own."""
+    failing = set()
+    for name in names:
+        failed, _ = suite_result(build, chapter, timeout, work, only=[name, f"*/{name}/*", f"{name}/*"])
+        if failed is None or failed:
+            failing.add(name)
+    return failing
+
+
+def try_mutant(m, src, build, jobs, timeout, work, points):
+    """(caught, line) for one mutant, the scratch tree left as it was; `points` is the
+    chapter's points table (what a crash or hang costs the tests it takes down)."""
+    path = src / m["file"]
+    original = path.read_bytes()
+    mutated = original.decode().replace(m["find"], m["replace"], 1)
+    path.write_text(mutated)
+    try:
+        if not build_chapter(build, m["chapter"], jobs, work / "build.log"):
+            errors = [l for l in (work / "build.log").read_text(errors="replace").splitlines() if "error" in l][:2]
+            return None, "does not compile: " + " | ".join(errors)
+        failed, how = suite_result(build, m["chapter"], timeout, work)
+        if failed is None:
+            fails = named_failures(build, m["chapter"], m["fails"], timeout, work)
+            lost = sum(points.get(n, 0) for n in fails)
+            summary = f"the suite {how}; the named tests alone fail, -{lost} points"
+        else:
+            lost = sum(failed.values())
+            fails = {n for n in m["fails"] if any(is_test(t, n) for t in failed)}
+            summary = f"{len(failed)} tests fail, -{lost} points"
+        missed = [n for n in m["fails"] if n not in fails]
+        caught = lost > 0 and not missed
+        if missed:
+            summary += f"; but {', '.join(missed)} passed"
+        elif failed:
+            shown = sorted(failed)[:3]
+            summary += " (" + ", ".join(shown) + (", ..." if len(failed) > 3 else "") + ")"
+        return caught, summary
+    finally:
+        path.write_bytes(original)  # a new mtime: the next build compiles it back (from ccache)
+
+
+def command_run(args):
+    mutants = load(args.chapter)
+    if args.only:
+        mutants = [m for m in mutants if m["name"] in args.only]
+        if not mutants:
+            sys.exit(f"mutants: no mutant named {', '.join(args.only)} (mutants.py list)")
+    problems = [p for p in check(load()) if args.chapter is None and not args.only or "region" not in p]
+    if problems and not (args.chapter or args.only):
+        print("\n".join("mutants: " + p for p in problems))
+        return 1
+    work = pathlib.Path(args.work).resolve()
+    work.mkdir(parents=True, exist_ok=True)
+    chapters = sorted({m["chapter"] for m in mutants})
+    start = time.monotonic()
+    src, build = prepare(work, args.jobs, chapters)
+    points = {}
+    for ch in chapters:
+        print(f"mutants: building chapter {ch}'s suite in {build}", flush=True)
+        if not build_chapter(build, ch, args.jobs, work / f"build-{ch}.log"):
+            sys.exit(f"mutants: test-{ch} does not build without a mutant (see {work / f'build-{ch}.log'})")
+        failed, how = suite_result(build, ch, args.timeout, work)
+        if failed is None or failed:
+            sys.exit(f"mutants: chapter {ch}'s suite fails without a mutant ({how}: {sorted(failed or [])[:3]}); "
+                     "fix that first")
+        points[ch] = points_table(build, ch, work)
+    print(f"mutants: {len(mutants)} mutants over chapters {', '.join(chapters)} "
+          f"(set up in {time.monotonic() - start:.0f} s)", flush=True)
+    counted = caught = 0
+    survivors, broken = [], []
+    per_chapter = {}
+    begun = time.monotonic()
+    for k, m in enumerate(mutants, 1):
+        result, line = try_mutant(m, src, build, args.jobs, args.timeout, work, points[m["chapter"]])
+        equivalent = "equivalent" in m
+        if result is None:
+            verdict = "BROKEN"
+            broken.append(m["name"])
+        elif equivalent:
+            verdict = "equivalent" if not result else "CAUGHT-BUT-MARKED-EQUIVALENT"
+            if result:
+                broken.append(m["name"])
+            line = m["equivalent"] if not result else line
+        else:
+            counted += 1
+            caught += bool(result)
+            verdict = "caught" if result else "SURVIVED"
+            if not result:
+                survivors.append(m["name"])
+            tally = per_chapter.setdefault(m["chapter"], [0, 0])
+            tally[0] += bool(result)
+            tally[1] += 1
+        elapsed = time.monotonic() - begun
+        left = elapsed / k * (len(mutants) - k)
+        print(f"[{k}/{len(mutants)}, ~{left / 60:.0f} min left] {verdict:8} {m['chapter']} {m['name']}: "
+              f"{m['says']} -- {line}", flush=True)
+    print("mutants: per chapter: " + ", ".join(f"{ch} {c}/{n}" for ch, (c, n) in sorted(per_chapter.items())))
+    if survivors:
+        print("mutants: survived: " + ", ".join(survivors))
+    if broken:
+        print("mutants: catalogue entries to fix (do not compile, or marked equivalent but caught): "
+              + ", ".join(broken))
+    print(f"mutants: caught {caught} of {counted} ({time.monotonic() - start:.0f} s)")
+    return 1 if survivors or broken else 0
+
+
+def command_check(_args):
+    try:
+        problems = check(load())
+    except CatalogueError as e:
+        problems = [str(e)]
+    for p in problems:
+        print("mutants: " + p)
+    if not problems:
+        mutants = load()
+        print(f"mutants: the catalogue applies: {len(mutants)} mutants, every solution region has one")
+    return 1 if problems else 0
+
+
+def command_list(args):
+    for m in load(args.chapter):
+        mark = " (equivalent)" if "equivalent" in m else ""
+        print(f"{m['chapter']} {m['name']}{mark}: {m['says']}")
+    return 0
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    sub.add_parser("check").set_defaults(fn=command_check)
+    p = sub.add_parser("list")
+    p.add_argument("--chapter")
+    p.set_defaults(fn=command_list)
+    p = sub.add_parser("run")
+    p.add_argument("--chapter")
+    p.add_argument("--only", nargs="+")
+    p.add_argument("--work", default=str(ROOT / "build" / "mutants"))
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
+    p.add_argument("--timeout", type=float, default=120.0)
+    p.set_defaults(fn=command_run)
+    args = parser.parse_args()
+    try:
+        return args.fn(args)
+    except CatalogueError as e:
+        print(f"mutants: {e}")
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
