@@ -1,6 +1,7 @@
 // Chapter 06's classic mistakes, one named test each. Each test holds the shading to an
 // independent evaluation (the model written out here in double, or phong_model() at hand-
-// chosen points) and feeds the mistaken version into the same check, which must refuse it.
+// chosen points) on a case where the mistake shows, and checks first that the case can tell
+// the right answer from the mistaken one.
 
 #include <array>
 #include <cmath>
@@ -30,12 +31,6 @@ glm::vec3 lit(const motor::Material& m, glm::vec3 p, glm::vec3 n, glm::vec3 l) {
     if (c == glm::vec3(0.0f)) return ::testing::AssertionSuccess();
     return ::testing::AssertionFailure() << where << ": specular (" << c.r << ", " << c.g << ", " << c.b
                                          << "), expected 0";
-}
-
-/// The mistake: (o·r)^ρ with neither max(·, 0) nor the n·l > 0 condition.
-glm::vec3 unclamped(glm::vec3 p, glm::vec3 n, glm::vec3 l) {
-    const glm::vec3 o = glm::normalize(-p), r = 2.0f * glm::dot(n, l) * n - l;
-    return glm::vec3(std::pow(glm::dot(o, r), shiny.shininess));
 }
 
 /// One triangle facing the eye at z = −2, its corner normals tilted outward by about 35°,
@@ -125,13 +120,16 @@ TEST(ClassicMistakes, SpecularOnANegativeDotProduct) {
     motor::test::points(6);
     const glm::vec3 n(0, 0, 1);
     // o·r < 0: light from the right, eye on the same side (o = (0.8, 0, 0.6)).
+    // Unclamped, ρ = 2 makes (−0.28)² = 0.078 of light out of nothing.
     const glm::vec3 p1 = -2.0f * glm::vec3(0.8f, 0.0f, 0.6f), l1(0.8f, 0.0f, 0.6f);
-    EXPECT_TRUE(no_highlight(lit(shiny, p1, n, l1), "o·r = -0.28"));
-    EXPECT_FALSE(no_highlight(unclamped(p1, n, l1), "o·r = -0.28, unclamped"));
+    EXPECT_TRUE(no_highlight(lit(shiny, p1, n, l1), "o·r = -0.28 (is the cosine clamped by max(o·r, 0)?)"));
     // n·l < 0: the light below the surface, the eye grazing it near the mirror direction.
     const glm::vec3 o2 = glm::normalize(glm::vec3(0.0f, -1.0f, 0.05f)), p2 = -2.0f * o2, l2(0.0f, 0.6f, -0.8f);
-    EXPECT_TRUE(no_highlight(lit(shiny, p2, n, l2), "n·l = -0.8"));
-    EXPECT_FALSE(no_highlight(unclamped(p2, n, l2), "n·l = -0.8, not gated"));
+    EXPECT_TRUE(no_highlight(lit(shiny, p2, n, l2), "n·l = -0.8, the eye grazing (is the highlight gated by n·l > 0?)"));
+    // n·l < 0 with the eye exactly on the mirror direction below the surface: o = r, o·r = 1,
+    // a full highlight (1 with ρ = 2) unless the highlight is gated by n·l > 0.
+    const glm::vec3 l3(0.0f, 0.6f, -0.8f), r3(0.0f, -0.6f, -0.8f), p3 = -2.0f * r3;
+    EXPECT_TRUE(no_highlight(lit(shiny, p3, n, l3), "n·l = -0.8, o·r = 1 (is the highlight gated by n·l > 0?)"));
     // Material 2's ρ = 89.6: the model stays finite where pow(negative, 89.6) is NaN.
     const glm::vec3 c = lit(motor::report_material(2), p1, n, l1);
     EXPECT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b));
@@ -141,7 +139,7 @@ TEST(ClassicMistakes, SpecularOnANegativeDotProduct) {
 // the normal and evaluates the model per pixel. Swapped, the picture with the highlight is
 // the one that should not have it.
 TEST(ClassicMistakes, GouraudAndPhongSwapped) {
-    motor::test::points(6);
+    motor::test::points(5);
     const Dome dome;
     const int x = 200, y = 200;  // the middle of the triangle, where the highlight is
     const motor::Framebuffer g = dome.draw(motor::ShadingMode::gouraud);
@@ -166,8 +164,10 @@ TEST(ClassicMistakes, NormalNotRenormalisedAfterInterpolation) {
     const Dome dome;
     const motor::Framebuffer p = dome.draw(motor::ShadingMode::phong);
     for (const auto& [x, y] : {std::pair{200, 200}, std::pair{185, 225}, std::pair{212, 185}}) {
+        ASSERT_GT(glm::length(dome.phong(x, y, true) - dome.phong(x, y, false)), 1e-3f)
+            << "the scene does not tell a renormalised normal from a blended one";
         EXPECT_TRUE(pixel_is(p, x, y, dome.phong(x, y, true), "Phong, renormalised"));
-        EXPECT_GT(glm::length(dome.phong(x, y, true) - dome.phong(x, y, false)), 1e-3f);
-        EXPECT_FALSE(pixel_is(p, x, y, dome.phong(x, y, false), "the blended normal as it is"));
+        EXPECT_FALSE(pixel_is(p, x, y, dome.phong(x, y, false), "the blended normal as it is"))
+            << ": the picture is the model with the blended normal not renormalised";
     }
 }

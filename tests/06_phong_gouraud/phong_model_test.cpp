@@ -86,7 +86,7 @@ TEST(LightsInCamera, OnlyTheLightsThatAreOnInCameraSpace) {
 // Eqs. (2)–(5) by hand
 
 TEST(PhongModel, HandComputedLightAtSixtyDegrees) {
-    test::points(7);
+    test::points(6);
     // Surface point (0,0,−2) facing the eye: n = (0,0,1), o = normalize(−p) = (0,0,1).
     // Light 3 units away at 60° from n in the xz plane: l = (sin 60°, 0, cos 60°).
     //   n·l = ½;  r = 2(n·l)n − l = (−sin 60°, 0, ½);  o·r = ½.
@@ -106,7 +106,7 @@ TEST(PhongModel, HandComputedLightAtSixtyDegrees) {
 }
 
 TEST(PhongModel, HandComputedMirrorAndOffMirror) {
-    test::points(6);
+    test::points(5);
     // Light straight along n, eye straight along n: r = o, so (o·r)^ρ = 1 for any ρ, and
     // material 1 gives 0 + 0.5 + 0.7 = 1.2 exactly.
     const Material m1 = report_material(1);

@@ -152,7 +152,7 @@ TEST(Lights, IntensityScalesTheLightsContribution) {
 // Energy
 
 TEST(Energy, TheUnlitSideGetsTheAmbientTermOnly) {
-    test::points(5);
+    test::points(4);
     // A sphere of radius 1 at (0,0,−3) in front of the eye (world = camera), lit by one light
     // far to the right at (100, 0, −3). With exact normals at the vertices, the interpolated
     // normal is n(b) = P(b) − centre, and n(b)·(light − P(b)) = 100·n(b).x − |n(b)|² < 0
@@ -271,7 +271,7 @@ TEST(Shading, CullingBackFacesLeavesTheClosedBunnyUnchanged) {
 // The bunny's pictures
 
 TEST(Golden, TheFourBunnies) {
-    test::points(5);
+    test::points(4);
     // Threshold: RMSE ≤ 1 (8-bit units) and ≤ 0.5% of the pixels off by more than 1.
     const Mesh bunny = report_bunny();
     const Lighting lighting = report_lighting();
@@ -286,7 +286,7 @@ TEST(Golden, TheFourBunnies) {
 }
 
 TEST(Program, WritesItsPictures) {
-    test::points(4);
+    test::points(3);
     const fs::path dir = test::output_dir();
     const test::ProgramRun run = test::run_chapter("--repeat 1 --out '" + dir.string() + "'");
     ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -321,5 +321,68 @@ TEST(Program, RefusesBadOptions) {
         const test::ProgramRun run = test::run_chapter(std::string(bad) + " --out /tmp/unused-ch06");
         EXPECT_EQ(run.exit_code, 1) << bad;
         EXPECT_NE(run.err.find("chapter-06: error:"), std::string::npos) << bad << ": " << run.err;
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Which colour flat shading gives, and camera space
+
+TEST(Shading, FlatIsLitAtTheCentroid) {
+    test::points(3);
+    // One triangle facing the eye at z = −3 (camera = world), its centroid (0, −⅓, −3), a
+    // light close to its right corner at (2, −1, −2), a purely diffuse material (κ_D = 1, no
+    // ambient or specular term). Flat shading lights the face once, at its centroid with
+    // its face normal (0, 0, 1): n·l = 1/|(2, −⅔, 1)| = 3/7 = 0.428571. At the first corner
+    // (−1, −1, −3) it would be 1/√10 = 0.316228, at the second 1/√2, at the third 0.5.
+    Mesh m;
+    m.positions = {{-1, -1, -3}, {1, -1, -3}, {0, 1, -3}};
+    Triangle t;
+    t.corners = {Corner{0, -1, -1}, Corner{1, -1, -1}, Corner{2, -1, -1}};
+    m.triangles = {t};
+    m.groups = {Group{}};
+    Lighting light;
+    light.ambient = glm::vec3(0.0f);
+    light.lights = {Light{"near", {2, -1, -2}, {1, 1, 1}, 1.0f, true}};
+    const Material diffuse_only{glm::vec3(0.0f), glm::vec3(1.0f), glm::vec3(0.0f), 1.0f};
+    const Framebuffer fb = draw(m, diffuse_only, light, ShadingMode::flat, SpecularModel::phong, glm::mat4(1.0f));
+    const double expected = 3.0 / 7.0;
+    long long covered = 0;
+    for (int i = 0; i < 400 * 400; ++i) {
+        if (fb.depth[i] == -INFINITY) continue;
+        ++covered;
+        ASSERT_NEAR(fb.color[i].r, expected, 1e-6)
+            << "pixel (" << i % 400 << ", " << i / 400 << "): flat colour " << fb.color[i].r << ", expected "
+            << expected << " = n·l at the centroid (0, -1/3, -3) towards the light (2, -1, -2); "
+            << "0.316228 would be n·l at the first corner";
+    }
+    EXPECT_GT(covered, 1000);
+}
+
+TEST(Shading, LightingIsTheSameInEveryCamerasSpace) {
+    test::points(3);
+    // Lighting is done in camera space, so moving the camera is the same as moving the
+    // world the other way. Camera 3 turns the world half round y (x → −x, z → −z, then −2
+    // in z); every entry is 0 or ±1, so the bunny, its normals and the lights moved by hand
+    // in the same way give bit for bit the same numbers, drawn with the identity camera.
+    // A normal or a position left in world space, or a light not moved, shows as a
+    // different picture (the bunny lit from the other side).
+    const Mesh bunny = report_bunny();
+    const Lighting lighting = report_lighting();
+    const glm::mat4 camera = report_camera(3);
+    Mesh moved = bunny;
+    for (glm::vec3& p : moved.positions) p = glm::vec3(camera * glm::vec4(p, 1.0f));
+    for (glm::vec3& n : moved.normals) n = glm::vec3(-n.x, n.y, -n.z);
+    Lighting moved_lighting = lighting;
+    for (Light& l : moved_lighting.lights) l.position = glm::vec3(camera * glm::vec4(l.position, 1.0f));
+    for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
+        const Image through = draw(bunny, report_material(2), lighting, mode, SpecularModel::phong, camera).to_image();
+        const Image by_hand =
+            draw(moved, report_material(2), moved_lighting, mode, SpecularModel::phong, glm::mat4(1.0f)).to_image();
+        const ImageError e = compare_images(through, by_hand);
+        EXPECT_EQ(e.coverage_mismatch, 0) << "mode " << int(mode);
+        EXPECT_LE(e.max_abs, 1) << "mode " << int(mode) << ": drawn through camera 3 and drawn with the bunny and "
+                                << "the lights moved by camera 3 differ by up to " << e.max_abs << " (8-bit) in "
+                                << e.pct_diff << "% of the pixels: are the normals, the positions and the lights "
+                                << "all in camera space?";
     }
 }
