@@ -1,6 +1,6 @@
 // Chapter 07's classic mistakes, one named test each. Each test holds the texture mapping
-// to an independent answer (a ray cast in double, the faces chosen by hand) and feeds the
-// mistaken version into the same check, which must refuse it.
+// to an independent answer (a ray cast in double, the faces chosen by hand) and checks that
+// the case tells the right answer from the mistaken one.
 
 #include <cmath>
 #include <sstream>
@@ -91,7 +91,7 @@ double ray_cast_u(const motor::Mesh& m, int x, int y) {
 // In perspective, u and v are not affine on the screen: u/w, v/w and 1/w are. Affine
 // weights bunch the far half of the texture and bend its lines at the quad's diagonal.
 TEST(ClassicMistakes, AffineWherePerspectiveCorrectWasAsked) {
-    motor::test::points(5);
+    motor::test::points(4);
     const motor::Mesh m = receding_square();
     EXPECT_TRUE(u_matches_ray_cast(draw(m, motor::Interpolation::perspective), m));
     EXPECT_FALSE(u_matches_ray_cast(draw(m, motor::Interpolation::affine), m));
@@ -123,10 +123,43 @@ TEST(ClassicMistakes, TextureOnEveryFaceInsteadOfTheChosenOnes) {
     };
     motor::TriangleIds ids;
     const motor::Framebuffer fb = draw(m, motor::Interpolation::perspective, &ids);
-    EXPECT_TRUE(only_chosen_faces(fb, ids));
-    // The mistake: sample() on every face, whatever its uvs (here: none, so magenta).
-    motor::Framebuffer everywhere = fb;
-    for (std::size_t i = 0; i < ids.size(); ++i)
-        if (ids[i] == 1) everywhere.color[i] = motor::sample(u_ramp(), glm::vec2(std::nanf("")), {});
-    EXPECT_FALSE(only_chosen_faces(everywhere, ids));
+    EXPECT_TRUE(only_chosen_faces(fb, ids)) << " (triangle 0 textured, triangle 1 without uvs)";
+    // The other way round: triangle 1 keeps its uvs, triangle 0 has none. A face's own
+    // corners decide, not the mesh as a whole (which has uvs in both cases).
+    motor::Mesh other = receding_square();
+    for (motor::Corner& c : other.triangles[0].corners) c.uv = -1;
+    const motor::Framebuffer fb_other = draw(other, motor::Interpolation::perspective, &ids);
+    for (int& id : ids)
+        if (id >= 0) id = 1 - id;  // the check's names: 0 textured, 1 plain
+    EXPECT_TRUE(only_chosen_faces(fb_other, ids)) << " (triangle 1 textured, triangle 0 without uvs)";
+}
+
+// The texel is the albedo: it scales the ambient and diffuse terms and never the highlight
+// (a red texture under a white light has a white highlight). draw_textured_mesh() hands the
+// texel to light(), which knows which terms it scales, and writes what light() returns.
+// Lighting the face as white and multiplying the result by the texel tints the highlight.
+TEST(ClassicMistakes, TextureTintsTheHighlight) {
+    motor::test::points(2);
+    const motor::Mesh m = receding_square();
+    const motor::Projection projection = motor::perspective_fov(60.0f, 1.0f, 0.1f, 100.0f);
+    const std::vector<glm::vec4> clip = motor::transform_positions(m, motor::projection_matrix(projection));
+    motor::Framebuffer fb(size, size);
+    const motor::Sampler nearest{motor::Filter::nearest, motor::Wrap::clamp};
+    // A light() with a highlight of 0.6 that the albedo does not scale and a diffuse part of
+    // 0.3 that it does. The texture is red (u, 0, 0): green and blue are the highlight alone.
+    const glm::vec3 highlight(0.6f), diffuse(0.3f);
+    motor::draw_textured_mesh(m, clip, motor::ProjectionKind::perspective, {}, u_ramp(), nearest, glm::vec3(1.0f), fb,
+                              nullptr, [&](int, const motor::Fragment&, glm::vec3 albedo) {
+                                  return highlight + albedo * diffuse;
+                              });
+    int covered = 0;
+    for (int i = 0; i < size * size; ++i) {
+        if (fb.depth[static_cast<std::size_t>(i)] == -INFINITY) continue;
+        ++covered;
+        const glm::vec3 c = fb.color[static_cast<std::size_t>(i)];
+        ASSERT_EQ(c.g, 0.6f) << "pixel (" << i % size << ", " << i / size << "): green " << c.g
+                             << ", expected 0.6, the highlight light() returned for a texel with no green ("
+                             << c.r << " red): the texel goes into light(), not onto its result";
+    }
+    EXPECT_GT(covered, 500);
 }

@@ -110,7 +110,7 @@ TEST(LoadTexture, TruncatedPngIsAnError) {
 }
 
 TEST(LoadTexture, HeaderClaimingAHugeImageIsRefusedBeforeAllocating) {
-    motor::test::points(3);
+    motor::test::points(2);
     const fs::path dir = motor::test::output_dir();
     // 100000 × 100000 × 3 bytes would be 30 GB: stb_image's own header check refuses it.
     write_bytes(dir / "huge.png", png_claiming(100000, 100000));

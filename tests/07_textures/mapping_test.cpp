@@ -124,7 +124,7 @@ TEST(Mapping, UvIsExactAtTheCornersForBothInterpolations) {
 // ---- the affine error in closed form -------------------------------------------------
 
 TEST(Mapping, AffineErrorOnAQuadMatchesItsClosedForm) {
-    motor::test::points(5);
+    motor::test::points(4);
     // A 1 × 3.6 rectangle whose edges run along x (so they are horizontal on the screen):
     // near edge 1 unit from the eye, far edge 4 units, v from 0 (near) to V = 1 (far).
     //
@@ -221,7 +221,7 @@ double max_error_against_ray(const std::vector<glm::vec2>& uv, const Parallelogr
 }
 
 TEST(Mapping, PerspectiveCorrectUvMatchesADoublePrecisionRayCast) {
-    motor::test::points(6);
+    motor::test::points(5);
     const Parallelogram shape;
     const Mesh mesh = shape.mesh();
     int covered = 0;

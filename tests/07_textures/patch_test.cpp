@@ -3,6 +3,7 @@
 // those faces and no others.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <set>
@@ -70,6 +71,31 @@ TEST(Patch, FacesNearestCountsAndBadCentre) {
     EXPECT_THROW(motor::faces_nearest(bunny, {std::nanf(""), 0, 0}, 72), motor::Error);
     EXPECT_THROW(motor::nearest_position(bunny, {0, INFINITY, 0}), motor::Error);
     EXPECT_THROW(motor::nearest_position(Mesh{}, {0, 0, 0}), motor::Error);
+}
+
+TEST(Patch, EqualDistancesKeepTheLowerIndexFirst) {
+    motor::test::points(2);
+    // Six triangles whose centroids are whole numbers (so every distance is exact): faces
+    // 0–4 have their centroid 2 from the origin (on ±x, ±y and +z), face 5 is 1 from it.
+    // faces_nearest promises nearest first and equal distances in index order, so the three
+    // nearest are 5, then 0 and 1 of the five tied faces.
+    Mesh m;
+    const std::array<glm::vec3, 5> at2 = {glm::vec3(2, 0, 0), glm::vec3(-2, 0, 0), glm::vec3(0, 2, 0),
+                                          glm::vec3(0, -2, 0), glm::vec3(0, 0, 2)};
+    auto add = [&](glm::vec3 c) {  // corners c + (1,0,0), c + (−1,1,0), c + (0,−1,0): centroid c
+        const int first = static_cast<int>(m.positions.size());
+        m.positions.insert(m.positions.end(), {c + glm::vec3(1, 0, 0), c + glm::vec3(-1, 1, 0), c + glm::vec3(0, -1, 0)});
+        m.triangles.push_back(motor::Triangle{{{{first}, {first + 1}, {first + 2}}}, 0});
+    };
+    for (const glm::vec3& c : at2) add(c);
+    add({0, 0, 1});
+    m.groups = {{"ties", ""}};
+    const std::vector<int> three = motor::faces_nearest(m, {0, 0, 0}, 3);
+    EXPECT_EQ(three, (std::vector<int>{5, 0, 1}))
+        << "the 3 faces nearest the origin: face 5 (distance 1), then the first two of faces 0-4 "
+           "(all at distance 2), lower index first";
+    EXPECT_EQ(motor::faces_nearest(m, {0, 0, 0}, 6), (std::vector<int>{5, 0, 1, 2, 3, 4}))
+        << "all six: face 5, then the tied faces 0 to 4 in index order";
 }
 
 /// A 2 × 1 grid of unit squares in the plane z = 0 (normal +z), four triangles.
@@ -170,7 +196,7 @@ Drawn draw_bunny(const Mesh& bunny, const motor::Texture& texture) {
 }
 
 TEST(Patch, OnlyTheChosenFacesChangeWhenTheTextureChanges) {
-    motor::test::points(5);
+    motor::test::points(4);
     Mesh bunny = normalised_bunny();
     const std::vector<int> patch = chosen_patch(bunny);
     motor::generate_planar_uvs(bunny, patch);

@@ -28,7 +28,7 @@ const char* const figures[] = {"fig4_affine_vs_perspective.png", "fig5_material1
                                "fig6_material2_texture.png", "cube_textured.png", "bunny_textured.png"};
 
 TEST_F(Program, DefaultRunWritesEveryFigure) {
-    motor::test::points(3);
+    motor::test::points(2);
     ASSERT_EQ(run_.exit_code, 0) << run_.err;
     EXPECT_TRUE(run_.err.empty()) << run_.err;
     for (const char* name : figures) {

@@ -80,7 +80,7 @@ TEST(Sampling, TextureFromImageDividesBy255WithoutGamma) {
 }
 
 TEST(Sampling, BilinearBlendsTheFourNearestTexelCentres) {
-    motor::test::points(5);
+    motor::test::points(4);
     const Texture t = grid();
     // At a texel centre: that texel exactly.
     expect_color(sample(t, {0.375f, 0.25f}, bilinear_clamp), texel(1, 1));
@@ -113,6 +113,38 @@ TEST(Sampling, RepeatTilesAcrossTheBordersAndForNegativeAndHugeUv) {
     // reads like u = 0 (column 0; v = 0 ≡ v = 1 under repeat, the top row).
     expect_color(sample(t, {1e30f, 1e30f}, nearest_repeat), texel(0, 0));
     expect_color(sample(t, {-1e30f, 3e38f}, bilinear_repeat), sample(t, {0.0f, 0.0f}, bilinear_repeat));
+}
+
+TEST(Sampling, RepeatBlendsAcrossTheRightAndBottomSeams) {
+    motor::test::points(3);
+    // Within half a texel of u = 1 the bilinear footprint crosses the right edge: under
+    // repeat the column after the last is column 0 again. u = 0.95 is texel coordinate
+    // x = 0.95·4 − ½ = 3.3: 70% of column 3 and 30% of column 0. v = ¾ is row 0's centre.
+    const Texture t = grid();
+    const glm::vec3 right = sample(t, {0.95f, 0.75f}, bilinear_repeat);
+    const glm::vec3 want_right = 0.7f * texel(3, 0) + 0.3f * texel(0, 0);  // r = 0.2625
+    EXPECT_NEAR(right.r, want_right.r, 1e-6f)
+        << "bilinear, repeat, at u = 0.95, v = 0.75: red " << right.r << ", expected " << want_right.r
+        << " (70% of column 3, red 0.375, and 30% of column 0, red 0); 0.375 means the last column "
+           "was clamped at the seam instead of wrapping to column 0";
+    // Within half a texel of v = 0 (the image's bottom row) the footprint crosses the bottom
+    // edge: the row below the last is row 0, the top one. v = 0.05 is row coordinate
+    // y = 0.95·2 − ½ = 1.4: 60% of row 1 and 40% of row 0. u = 0.375 is column 1's centre.
+    const glm::vec3 bottom = sample(t, {0.375f, 0.05f}, bilinear_repeat);
+    const glm::vec3 want_bottom = 0.6f * texel(1, 1) + 0.4f * texel(1, 0);  // g = 0.075
+    EXPECT_NEAR(bottom.g, want_bottom.g, 1e-6f)
+        << "bilinear, repeat, at u = 0.375, v = 0.05: green " << bottom.g << ", expected " << want_bottom.g
+        << " (60% of the bottom row, green 0.125, and 40% of the top row, green 0); 0.125 means the "
+           "bottom row was clamped at the seam instead of wrapping to the top row";
+    // The corner: both seams at once, u = 0.95 and v = 0.05.
+    const glm::vec3 corner = sample(t, {0.95f, 0.05f}, bilinear_repeat);
+    const glm::vec3 want_corner = 0.6f * (0.7f * texel(3, 1) + 0.3f * texel(0, 1)) +
+                                  0.4f * (0.7f * texel(3, 0) + 0.3f * texel(0, 0));
+    EXPECT_NEAR(corner.r, want_corner.r, 1e-6f) << "at u = 0.95, v = 0.05 (red)";
+    EXPECT_NEAR(corner.g, want_corner.g, 1e-6f) << "at u = 0.95, v = 0.05 (green)";
+    // Under clamp the same points read the border texels alone.
+    expect_color(sample(t, {0.95f, 0.75f}, bilinear_clamp), texel(3, 0));
+    expect_color(sample(t, {0.375f, 0.05f}, bilinear_clamp), texel(1, 1));
 }
 
 TEST(Sampling, ClampExtendsTheBorderTexels) {
