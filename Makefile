@@ -14,7 +14,7 @@ MATHJAX_DIR := /usr/share/javascript/mathjax
 CHAPTERS := $(sort $(patsubst chapters/%/,%,$(wildcard chapters/[0-9][0-9]_*/)))
 CHAPTER_TARGETS := $(foreach c,$(CHAPTERS),chapter-$(firstword $(subst _, ,$(c))))
 
-.PHONY: setup configure run view test test-asan grade starter starter-check mistakes report report-results bench micro-bench fuzz assets-large clean $(CHAPTER_TARGETS) help
+.PHONY: setup configure run view test test-asan grade starter starter-check mistakes report report-results bench micro-bench fuzz memcheck assets-large clean $(CHAPTER_TARGETS) help
 
 help:
 	@echo "make run          render the report's full scene (chapter 08) from the committed assets"
@@ -31,6 +31,7 @@ help:
 	@echo "make bench        run time against error: one CSV row per variant, and the plot (out/bench/)"
 	@echo "make micro-bench  Google Benchmark of each pipeline stage on the bunny (Release)"
 	@echo "make fuzz         libFuzzer on the OBJ, scene and PNG readers, FUZZ_SECONDS=60 each (clang, build-fuzz/)"
+	@echo "make memcheck     valgrind's memcheck over the PNG corpus through the texture loader and a render"
 	@echo "make assets-large the 69k and 1.1M-triangle bunnies in assets/large/ (downloads glmark2-data)"
 	@echo "make setup        install missing Debian packages"
 	@echo "make clean        remove build trees and outputs"
@@ -157,6 +158,14 @@ fuzz:
 	  grep -E "^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)" $(FUZZ_BUILD)/$$t.log | sed "s/^/fuzz: $$t /"; \
 	done
 	@echo "fuzz: no crash, hang, leak or sanitizer report"
+
+# valgrind's memcheck over the fuzz regressions, which decode every PNG of the seeds and the
+# regressions and render the cube with each (tests/fuzz/regression_test.cpp): a read of memory
+# no one wrote, such as stb_image's unfilled palette (issue 16), fails it.
+memcheck: configure
+	@command -v valgrind >/dev/null || { echo "make memcheck needs valgrind (apt-get install valgrind)"; exit 1; }
+	@cmake --build $(BUILD) -j$(JOBS) --target test-fuzz-regressions | grep -E "error|warning" || true
+	valgrind --tool=memcheck --error-exitcode=1 --track-origins=yes --quiet $(BUILD)/bin/test-fuzz-regressions --gtest_brief=1
 
 assets-large: configure
 	cmake --build $(BUILD) -j$(JOBS) --target subdivide
