@@ -74,6 +74,13 @@ def main():
         "rgb_2x2.tga": tga(2, 2),
         "rgb_2x2.ppm": b"P6\n2 2\n255\n" + bytes(range(0, 240, 20)),
         "not_an_image.txt": b"this is not an image\n",
+        # issue 16: indices past PLTE (stb_image read its unfilled palette), a short palette
+        # used within its colours, no IEND, a bit depth PNG has not, a 0x0 header
+        "palette_index_past_plte_4x4.png": png(4, 4, 3, 8, [b"\x00\x01\x01\xc8"] * 4, palette=[255, 0, 0, 0, 255, 0]),
+        "palette_short_in_range_4x4.png": png(4, 4, 3, 8, [b"\x00\x01\x01\x00"] * 4, palette=[255, 0, 0, 0, 255, 0]),
+        "palette_1bit_one_colour_9x2.png": png(9, 2, 3, 1, [b"\xff\x80", b"\x00\x00"], palette=[9, 99, 199]),
+        "bit_depth_7_2x2.png": png(2, 2, 2, 7, [bytes(6)] * 2),
+        "zero_by_zero.png": png(0, 0, 2, 8, []),
     }
     # Adam7 rows of a 5x5 grey+alpha image: passes 1..7, each a few filtered rows.
     passes = [(0, 0, 8, 8), (4, 0, 8, 8), (0, 4, 4, 8), (2, 0, 4, 4), (0, 2, 2, 4), (1, 0, 2, 2), (0, 1, 1, 2)]
@@ -88,6 +95,7 @@ def main():
         return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
     seeds["gray_alpha_interlaced_5x5.png"] = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) +
                                               chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
+    seeds["no_iend_2x2.png"] = png(2, 2, 2, 8, [bytes(6)] * 2)[:-12]
     whole = seeds["rgba_4x3.png"]
     seeds["truncated_rgba_4x3.png"] = whole[: len(whole) // 2]
     for name, data in seeds.items():

@@ -9,14 +9,17 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "motor/error.hpp"
+#include "motor/framebuffer.hpp"
 #include "motor/image.hpp"
 #include "motor/obj.hpp"
+#include "motor/render.hpp"
 #include "motor/scene.hpp"
 #include "motor/texture.hpp"
 
@@ -183,6 +186,46 @@ TEST(FuzzTexture, DecodeImageAgreesWithReadImage) {
     EXPECT_TRUE(mentions(error_of([] { motor::decode_image(nullptr, 0, "empty.png"); }), "not a PNG"));
     const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
     EXPECT_TRUE(mentions(error_of([&] { motor::decode_image(data, 40, "cut.png"); }), "cut.png"));
+}
+
+// ---- the PNG corpus through the texture loader and a render (make memcheck) -------------
+
+// Every PNG of the seeds and the regressions, decoded (or refused), made a texture and drawn
+// on the committed cube. Under valgrind (`make memcheck`) this is where a read of memory the
+// decoder never wrote shows up: a palette PNG whose pixels index past PLTE read stb_image's
+// unfilled palette, and its pixels steered the render's branches (issue 16, item 1). Without
+// valgrind it checks that the same bytes always give the same image.
+TEST(FuzzTexture, CorpusDecodesTheSameAndRendersWithinTheImage) {
+    std::vector<fs::path> pngs;
+    for (const fs::path& folder : {fs::path(MOTOR_FUZZ_CORPUS_DIR) / "fuzz_texture", fs::path(MOTOR_FUZZ_REGRESSIONS_DIR)})
+        for (const auto& entry : fs::directory_iterator(folder))
+            if (entry.path().extension() == ".png") pngs.push_back(entry.path());
+    std::sort(pngs.begin(), pngs.end());
+    ASSERT_GE(pngs.size(), 12u);
+    motor::Scene scene = motor::load_scene(fs::path(MOTOR_FUZZ_ASSETS_DIR) / "scenes" / "cube.json",
+                                           {MOTOR_FUZZ_ASSETS_DIR, ""});
+    scene.width = scene.height = 24;
+    int decoded = 0;
+    for (const fs::path& path : pngs) {
+        SCOPED_TRACE(path.filename().string());
+        motor::Image first, again;
+        try {
+            first = motor::read_image(path);
+            again = motor::read_image(path);
+        } catch (const motor::Error&) {
+            continue;  // refused: what bad data gets
+        }
+        ++decoded;
+        EXPECT_TRUE(first.pixels == again.pixels);
+        const auto texture = std::make_shared<const motor::Texture>(motor::texture_from_image(first));
+        for (motor::SceneMaterial& m : scene.materials) m.texture = texture;
+        motor::Framebuffer frame(scene.width, scene.height);
+        motor::render(scene, 0, motor::render_options(scene), frame);
+        long long lit = 0;
+        for (const glm::vec3& c : frame.color) lit += c.r > 0.0f || c.g > 0.0f || c.b > 0.0f;
+        EXPECT_GT(lit, 0);
+    }
+    EXPECT_GE(decoded, 6);
 }
 
 }  // namespace

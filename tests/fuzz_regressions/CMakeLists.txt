@@ -4,6 +4,7 @@ add_executable(test-fuzz-regressions ${PROJECT_SOURCE_DIR}/tests/fuzz/regression
 target_link_libraries(test-fuzz-regressions PRIVATE motor GTest::gtest_main)
 target_compile_definitions(test-fuzz-regressions PRIVATE
   MOTOR_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions"
+  MOTOR_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus"
   MOTOR_FUZZ_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 motor_target_settings(test-fuzz-regressions)
 set_target_properties(test-fuzz-regressions PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

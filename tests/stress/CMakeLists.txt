@@ -33,6 +33,8 @@ if(stress_hostile_tests)
       MOTOR_CHAPTER_${number}="$<TARGET_FILE:chapter-${number}>")
     add_dependencies(test-stress-hostile chapter-${number})
   endforeach()
+  target_compile_definitions(test-stress-hostile PRIVATE MOTOR_SUBDIVIDE="$<TARGET_FILE:subdivide>")
+  add_dependencies(test-stress-hostile subdivide)
   motor_target_settings(test-stress-hostile)
   set_target_properties(test-stress-hostile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   gtest_discover_tests(test-stress-hostile DISCOVERY_MODE PRE_TEST TEST_PREFIX "stress."

@@ -1,6 +1,7 @@
 #include "motor/assets.hpp"
 
 #include <cstdlib>
+#include <system_error>
 #include <vector>
 
 #include "motor/error.hpp"
@@ -24,7 +25,12 @@ std::filesystem::path find_asset(const std::string& relative, const std::string&
     std::error_code ec;
     auto try_path = [&](const fs::path& p) {
         tried.push_back(p);
-        return fs::exists(p, ec);
+        const bool found = fs::exists(p, ec);
+        // There but not to be examined (a symbolic link loop, a folder without permission):
+        // that is the reason to give, not "not found".
+        if (ec && ec != std::errc::no_such_file_or_directory)
+            throw Error(p.string(), "cannot be examined: " + ec.message());
+        return found;
     };
     if (try_path(relative)) return relative;
     if (fs::path(relative).is_relative() && try_path(asset_root(override_dir) / relative))

@@ -85,14 +85,42 @@ glm::vec2 project_point(const glm::vec3& c, float focal) {
 
 namespace {
 
-/// The two planes of the view volume that clipping must respect before the divide.
-enum class Plane { near, far };
+/// One of the two planes of the view volume that clipping must respect before the divide.
+/// For a perspective projection whose near and far distances are known it carries them
+/// (`exact`), so that distance() can measure a far-off point from w, which is exact.
+struct Plane {
+    enum Side { near, far };
+    Side side;
+    bool exact = false;   ///< near_w and far_w are known
+    double near_w = 0.0;  ///< the near plane as a value of w (perspective: w = −z = near)
+    double far_w = 0.0;   ///< the far plane as a value of w
+    Plane(Side s) : side(s) {}  // NOLINT: a Side is the plane with nothing more known
+    Plane(Side s, double near_distance, double far_distance)
+        : side(s), exact(true), near_w(near_distance), far_w(far_distance) {}
+    bool operator==(Side s) const { return side == s; }
+};
+
+/// How far from the planes' own scale a point must be before z + w loses them: z is a float
+/// of the size of w, so z + w is off by up to |w|·2^-24, which at |w| = 2^12·near is 2^-12 of
+/// the near plane's distance; beyond that the near plane is measured from w.
+constexpr double far_off = 4096.0;
 
 /// Signed distance (up to a positive factor) of a clip-space point to a plane, positive
 /// inside. Double precision: the sum of two floats cannot overflow there, and its sign is
 /// the sign of the exact sum, so every test below agrees with exact arithmetic.
-double distance(const glm::vec4& c, Plane plane) {
-    return plane == Plane::near ? double(c.z) + double(c.w) : double(c.w) - double(c.z);
+/// A point far off in a perspective view whose planes are known is measured from w instead,
+/// scaled to the same units (exactly z + w and w − z of the projection matrix): the float z
+/// of a corner 1e7 away cannot hold a near plane of 0.1, and a ground plane of that extent
+/// was clipped away whole. The choice is the point's own, so two triangles sharing an edge
+/// still cut it alike, and an ordinary triangle is cut as it always was.
+double distance(const glm::vec4& c, const Plane& plane) {
+    const double w = c.w, n = plane.near_w, f = plane.far_w;
+    if (plane.side == Plane::near) {
+        if (plane.exact && std::abs(w) > far_off * n) return (w - n) * (2.0 * f / (f - n));
+        return double(c.z) + w;
+    }
+    if (plane.exact && std::abs(w) > far_off * f) return (f - w) * (2.0 * n / (f - n));
+    return w - double(c.z);
 }
 
 // [cut]
@@ -100,7 +128,7 @@ double distance(const glm::vec4& c, Plane plane) {
 /// plane. Always computed from the inside end, so a neighbour that walks the shared edge
 /// the other way finds the same corner bit for bit.
 ClipVertex cut(const ClipVertex& inside, const ClipVertex& outside, double d_in, double d_out,
-               Plane plane) {
+               const Plane& plane) {
     // BEGIN SOLUTION chapter-03
     const double t = d_in / (d_in - d_out);  // 0 < t < 1
     ClipVertex v;
@@ -118,7 +146,7 @@ ClipVertex cut(const ClipVertex& inside, const ClipVertex& outside, double d_in,
 /// One Sutherland–Hodgman pass: keeps the part of `in` on the inside of one plane. A corner
 /// exactly on the plane is kept as it is; an edge is cut only where it truly crosses, so
 /// no corner is ever repeated.
-ClippedPolygon clip_against(const ClippedPolygon& in, Plane plane) {
+ClippedPolygon clip_against(const ClippedPolygon& in, const Plane& plane) {
     // BEGIN SOLUTION chapter-03
     ClippedPolygon out;
     for (int i = 0; i < in.count; ++i) {
@@ -141,9 +169,8 @@ bool inside_depth_range(const glm::vec4& c) {
     return c.z >= -c.w && c.z <= c.w && c.w >= min_clip_w;
 }
 
-}  // namespace
-
-ClippedPolygon clip_triangle(const std::array<glm::vec4, 3>& clip) {
+/// clip_triangle() against the two planes given.
+ClippedPolygon clip_by(const std::array<glm::vec4, 3>& clip, const Plane& near_plane, const Plane& far_plane) {
     ClippedPolygon polygon;
     for (const glm::vec4& c : clip)
         if (!finite(c)) return polygon;  // nothing from a corner that is not a number
@@ -155,9 +182,9 @@ ClippedPolygon clip_triangle(const std::array<glm::vec4, 3>& clip) {
     if (inside_depth_range(clip[0]) && inside_depth_range(clip[1]) && inside_depth_range(clip[2]))
         return polygon;
     // [clip_passes]
-    polygon = clip_against(polygon, Plane::near);
+    polygon = clip_against(polygon, near_plane);
     if (polygon.count < 3) return {};
-    polygon = clip_against(polygon, Plane::far);
+    polygon = clip_against(polygon, far_plane);
     if (polygon.count < 3) return {};
     // [clip_passes]
     // Inside both planes w ≥ |z| ≥ 0; w near 0 survives only at the line z = w = 0, which no
@@ -165,6 +192,18 @@ ClippedPolygon clip_triangle(const std::array<glm::vec4, 3>& clip) {
     for (int k = 0; k < polygon.count; ++k)
         if (!(polygon.corners[k].clip.w >= min_clip_w)) return {};
     return polygon;
+}
+
+}  // namespace
+
+ClippedPolygon clip_triangle(const std::array<glm::vec4, 3>& clip) {
+    return clip_by(clip, Plane::near, Plane::far);
+}
+
+ClippedPolygon clip_triangle(const std::array<glm::vec4, 3>& clip, const Projection& projection) {
+    if (projection.kind != ProjectionKind::perspective) return clip_triangle(clip);
+    const double n = projection.near, f = projection.far;
+    return clip_by(clip, Plane(Plane::near, n, f), Plane(Plane::far, n, f));
 }
 
 bool in_view_volume(const glm::vec4& c) {

@@ -150,12 +150,14 @@ void build_edge_buffer(std::span<const glm::vec2> input, int height, EdgeSteppin
     // [edge_buffer]
 }
 
-TriangleOutcome clip_project_cull(const std::array<glm::vec4, 3>& clip, ProjectionKind kind,
-                                  const Viewport& viewport, const RasterOptions& options,
-                                  ScreenPolygon& out) {
+namespace {
+
+/// The triangle stage once `polygon` is the triangle `clip` clipped (chapter 03).
+TriangleOutcome project_and_cull(const ClippedPolygon& polygon, const std::array<glm::vec4, 3>& clip,
+                                 ProjectionKind kind, const Viewport& viewport, const RasterOptions& options,
+                                 ScreenPolygon& out) {
     out.count = 0;
     // [triangle_stage]
-    const ClippedPolygon polygon = clip_triangle(clip);  // chapter 03: the near and far planes
     if (polygon.count < 3) return {TriangleFate::clipped_away, false};
     const bool cut = was_cut(polygon, clip);
     for (int k = 0; k < polygon.count; ++k) {
@@ -170,6 +172,21 @@ TriangleOutcome clip_project_cull(const std::array<glm::vec4, 3>& clip, Projecti
     out.count = polygon.count;
     return {TriangleFate::drawn, cut};
     // [triangle_stage]
+}
+
+}  // namespace
+
+TriangleOutcome clip_project_cull(const std::array<glm::vec4, 3>& clip, ProjectionKind kind,
+                                  const Viewport& viewport, const RasterOptions& options,
+                                  ScreenPolygon& out) {
+    // chapter 03: the near and far planes
+    return project_and_cull(clip_triangle(clip), clip, kind, viewport, options, out);
+}
+
+TriangleOutcome clip_project_cull(const std::array<glm::vec4, 3>& clip, const Projection& projection,
+                                  const Viewport& viewport, const RasterOptions& options,
+                                  ScreenPolygon& out) {
+    return project_and_cull(clip_triangle(clip, projection), clip, projection.kind, viewport, options, out);
 }
 
 }  // namespace motor

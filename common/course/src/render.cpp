@@ -67,7 +67,7 @@ ObjectInCamera object_in_camera(const SceneObject& object, const glm::mat4& worl
 /// Draws one object; per triangle: the triangle stage (clip, project, cull), counted, then
 /// what its pixels share, then scan; per pixel: depth test, shade.
 void draw_object(const SceneObject& object, const ObjectInCamera& o, const ShadingContext& context,
-                 const Texture* texture, ProjectionKind kind, const RenderOptions& options,
+                 const Texture* texture, const Projection& projection, const RenderOptions& options,
                  Framebuffer& target, RenderStats& stats) {
     // BEGIN SOLUTION chapter-08
     const Mesh& mesh = object.mesh;
@@ -83,7 +83,7 @@ void draw_object(const SceneObject& object, const ObjectInCamera& o, const Shadi
         // [triangle_stages]
         ScreenPolygon polygon;
         const TriangleOutcome outcome =
-            clip_project_cull(clip, kind, viewport, options.raster, polygon);
+            clip_project_cull(clip, projection, viewport, options.raster, polygon);
         if (outcome.cut) ++stats.clipped_cut;
         switch (outcome.fate) {
             case TriangleFate::clipped_away: ++stats.clipped_away; continue;
@@ -186,7 +186,7 @@ RenderStats render(const Scene& scene, int camera, const RenderOptions& options,
         stage.restart();
         const Texture* texture =
             options.textures && material.texture ? &*material.texture : nullptr;
-        draw_object(object, o, context, texture, projection.kind, options, target, stats);
+        draw_object(object, o, context, texture, projection, options, target, stats);
         stats.times.raster_ms += stage.ms();
     }
     for (const float d : target.depth)

@@ -1,8 +1,10 @@
 #include "motor/texture.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
+#include <new>
 #include <numbers>
 
 #include <glm/geometric.hpp>
@@ -96,7 +98,15 @@ Texture texture_from_image(const Image& image) {
 }
 
 Texture load_texture(const std::filesystem::path& path) {
-    return texture_from_image(read_image(path, max_texture_texels));
+    const Image image = read_image(path, max_texture_texels);
+    try {
+        return texture_from_image(image);
+    } catch (const std::bad_alloc&) {
+        // The texels take 12 bytes each, four times the image: said as such, naming the file.
+        const double mb = std::ceil(static_cast<double>(image.pixels.size()) * sizeof(glm::vec3) / (1 << 20));
+        throw Error(path.string(), "not enough memory to load " + path.string() + " (" +
+                                       std::to_string(static_cast<long long>(mb)) + " MB)");
+    }
 }
 
 glm::vec3 nearest_position(const Mesh& mesh, glm::vec3 point) {

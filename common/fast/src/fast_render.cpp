@@ -531,7 +531,7 @@ struct TriangleJob {
     FastOptions fast;
     int width, height, bits, band_rows, bands;
     bool perspective;     ///< perspective-correct weights
-    ProjectionKind kind;  ///< the projection (which depth key)
+    Projection projection;  ///< the projection (which depth key; the planes that cut triangles)
 };
 
 void add_to_bins(Chunk& chunk, const DrawnTri& t, int band_rows) {
@@ -582,7 +582,7 @@ void slow_triangle(const TriangleJob& job, int object, int t, Chunk& chunk, Edge
     // and each piece's spans are kept for the bands.
     const RasterOptions& raster = job.options.raster;
     ScreenPolygon polygon;
-    const TriangleOutcome outcome = clip_project_cull(clip, job.kind, {job.width, job.height}, raster, polygon);
+    const TriangleOutcome outcome = clip_project_cull(clip, job.projection, {job.width, job.height}, raster, polygon);
     if (outcome.cut) ++chunk.stats.clipped_cut;
     switch (outcome.fate) {
         case TriangleFate::clipped_away: ++chunk.stats.clipped_away; return;
@@ -780,7 +780,7 @@ void setup_triangle(const TriangleJob& job, const ObjectFrame& of, const FastMes
                     const ClassifiedBlock& block, int j, Chunk& chunk) {
     const int bits = job.bits;
     const bool flat = job.options.shading == ShadingMode::flat;
-    const bool perspective_depth = job.kind == ProjectionKind::perspective;
+    const bool perspective_depth = job.projection.kind == ProjectionKind::perspective;
     const float scale = static_cast<float>(1 << bits);
     const ObjectFrame::ScreenPoint* screen = of.screen.data();
     const std::array<int, 3>& ix = fm.positions[static_cast<std::size_t>(t)];
@@ -1836,7 +1836,7 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
         F.chunks[static_cast<std::size_t>(c)].end = triangles * (c + 1) / chunk_count;
     }
     TriangleJob job{&scene, &prepared, &F.objects, {}, options, fast, target.width, target.height,
-                    F.bits, F.band_rows, F.bands, F.perspective, projection.kind};
+                    F.bits, F.band_rows, F.bands, F.perspective, projection};
     for (const ShadeObject& so : objects) job.contexts.push_back(so.context);
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
     for (int c = 0; c < chunk_count; ++c) triangle_stage(job, F.chunks[static_cast<std::size_t>(c)]);

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <new>
 
 #include "motor/error.hpp"
 #include "motor/image.hpp"
@@ -162,6 +163,11 @@ int run_program(const char* program, int argc, char** argv,
         Args args(argc, argv);
         body(args);
         return 0;
+    } catch (const std::bad_alloc&) {
+        // The loaders name the file they could not hold; this is what is left (a frame, an
+        // image being encoded), said in words rather than as "std::bad_alloc".
+        std::cerr << program << ": error: not enough memory\n";
+        return 1;
     } catch (const std::exception& e) {
         std::cerr << program << ": error: " << one_line(e.what()) << '\n';
         return 1;

@@ -73,6 +73,14 @@ inline constexpr float min_clip_w = 1e-30f;
 /// x and y are not clipped: the rasterizer clamps to the device, which is exact.
 ClippedPolygon clip_triangle(const std::array<glm::vec4, 3>& clip);
 
+/// The same for clip coordinates made by `projection`. For a perspective one, a corner far
+/// off (|w| more than 4096 times the plane's distance) is measured against the near and far
+/// planes from its w, which is exact, rather than from z + w, which a float z of its size
+/// cannot resolve: a triangle of extent 1e9 around a near plane of 0.01 is cut where it
+/// should be (tests/stress/near_plane_test.cpp), where z + w clipped away every triangle of
+/// extent 1e8 times the near distance. Ordinary triangles are cut bit for bit as above.
+ClippedPolygon clip_triangle(const std::array<glm::vec4, 3>& clip, const Projection& projection);
+
 /// True when a clip-space point is inside the whole view volume: −w ≤ x, y, z ≤ w, w > 0.
 bool in_view_volume(const glm::vec4& clip);
 
