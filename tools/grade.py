@@ -52,6 +52,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import textwrap
 import time
 import xml.etree.ElementTree as ET
 
@@ -395,9 +396,9 @@ def chapter_section(chapter, stubs, earlier_stubs, failed):
     at_stub = [entry["name"].split(" ", 1)[1] for entry, headline, _ in failed
                if headline and NOT_WRITTEN in headline[0]]
     if at_stub:
-        shown = ", ".join(at_stub[:6]) + (f" and {len(at_stub) - 6} more" if len(at_stub) > 6 else "")
-        lines.append(f"  {len(at_stub)} test{'s' if len(at_stub) > 1 else ''} stop at a stub "
-                     f"({'listed above' if stubs else 'of an earlier chapter'}): {shown}")
+        lines += textwrap.wrap(f"{len(at_stub)} test{'s' if len(at_stub) > 1 else ''} stop at a stub "
+                               f"({'listed above' if stubs else 'of an earlier chapter'}): {', '.join(at_stub)}",
+                               width=110, initial_indent="  ", subsequent_indent="      ", break_on_hyphens=False)
     for entry, headline, images in failed:
         if headline and NOT_WRITTEN in headline[0]:
             continue
@@ -416,6 +417,8 @@ def grade(args):
     chapters = [args.chapter.zfill(2)] if args.chapter else project_files.chapters(ROOT)
     submission = submission_of(args.submission)
     work = pathlib.Path(args.work).resolve() if args.work else build / "grade" / "submission"
+    if submission and args.no_build:
+        sys.exit("grade: --no-build grades BUILD's binaries, which are this tree's: not with --submission")
     if submission:
         prepare_work(work, submission, out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)

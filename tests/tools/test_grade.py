@@ -183,6 +183,11 @@ class StubsNamed(unittest.TestCase):
         for s in stubs:
             self.assertEqual(text.count(s), 1)
         self.assertIn("3 tests stop at a stub (listed above): Suite.T0, Suite.T1, Suite.T2", text)
+        many = [({"name": f"chapter-04 Suite.LongTestName{i}", "max_score": 4}, stopped[0][1], None) for i in range(30)]
+        long_text = "\n".join(grade.chapter_section("04", stubs, [], many))
+        for i in range(30):  # every test that stops is named, on lines a terminal can show
+            self.assertIn(f"Suite.LongTestName{i}", long_text)
+        self.assertLessEqual(max(len(l) for l in long_text.splitlines()), 110)
         self.assertIn("failed: chapter-04 Suite.Real (5 points): row 3 is off", text)
         self.assertNotIn("failed: chapter-04 Suite.T0", text)
 
