@@ -94,7 +94,9 @@ TEST(SceneFile, ReportSceneHoldsTheReportsNumbers) {
     EXPECT_EQ(static_cast<int>(scene.cameras.size()), r.camera_count);
     for (std::size_t i = 0; i < scene.cameras.size(); ++i) {
         const motor::Projection& p = scene.cameras[i].projection;
-        EXPECT_EQ(p.focal, 1.0f / std::tan(glm::radians(r.fovy_degrees) / 2.0f)) << "camera " << i + 1;
+        // Through perspective_fov(), at run time like the scene's: a constant the compiler folds
+        // may round tan() differently in the last bit.
+        EXPECT_EQ(p.focal, motor::perspective_fov(r.fovy_degrees, 1.0f, r.near, r.far).focal) << "camera " << i + 1;
         EXPECT_EQ(p.near, r.near) << "camera " << i + 1;
         EXPECT_EQ(p.far, r.far) << "camera " << i + 1;
     }
@@ -444,9 +446,10 @@ TEST(SceneFile, TextThatIsNotAScene) {
     EXPECT_EQ(error_of("{\n  \"image\": {\"width\": 400,,\n}"),
               "bad.json:2: not valid JSON: syntax error while parsing object key - unexpected ','; "
               "expected string literal");
-    // A number past double's range: JSON has no infinity, and nlohmann refuses to make one.
+    // A number past double's range: JSON has no infinity, and nlohmann refuses to make one
+    // (without a place: the line is that of the number it quotes).
     EXPECT_EQ(error_of("{\"background\": [1e999, 0, 0]}"),
-              "bad.json: not valid JSON: number overflow parsing '1e999'");
+              "bad.json:1: not valid JSON: number overflow parsing '1e999'");
     // A key given twice would silently lose its first value.
     EXPECT_EQ(error_of("{\"shading\": \"flat\", \"shading\": \"phong\"}"),
               "bad.json: shading: key given twice");
@@ -478,11 +481,12 @@ TEST(SceneFile, FileErrorsPassThrough) {
     ASSERT_FALSE(obj_message.empty());
     nlohmann::json j = nlohmann::json::parse(base_scene);
     j["meshes"][0]["path"] = bad_obj.string();
-    EXPECT_EQ(error_of(j.dump()), obj_message);
+    // The mesh's own message, after the scene key that named the file.
+    EXPECT_EQ(error_of(j.dump()), "bad.json: meshes[0].path: " + obj_message);
     try {
         motor::load_scene(asset("scenes/report.json"), {"", bad_obj.string()});
         ADD_FAILURE() << "no error";
     } catch (const motor::Error& e) {
-        EXPECT_EQ(std::string(e.what()), obj_message);
+        EXPECT_EQ(std::string(e.what()), asset("scenes/report.json").string() + ": meshes[0].path: " + obj_message);
     }
 }

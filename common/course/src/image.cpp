@@ -1,9 +1,5 @@
 #include "motor/image.hpp"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
@@ -16,6 +12,7 @@
 #include <memory>
 #include <mutex>
 #include <new>
+#include <random>
 #include <system_error>
 
 #include <stb_image.h>
@@ -36,61 +33,67 @@ namespace {
 
 // The temporary files being written, so that SIGINT or SIGTERM can remove them: a stopped run
 // left NAME.png.tmp behind. Fixed-size storage, because a signal handler may not allocate.
+// Standard C and C++ only (the course uses no POSIX header): std::signal, std::remove.
 constexpr int max_pending = 8;
 constexpr std::size_t max_pending_name = 4096;
 char pending_name[max_pending][max_pending_name];
 std::atomic<bool> pending_claimed[max_pending];  // a Temporary owns the slot
 std::atomic<bool> pending_used[max_pending];     // and its name is complete: the handler may use it
-struct sigaction previous_action[2];
 constexpr int cleaned_signals[2] = {SIGINT, SIGTERM};
+using Handler = void (*)(int);
+Handler previous_handler[2] = {SIG_DFL, SIG_DFL};
 
 extern "C" void remove_pending_and_reraise(int signal_number) {
     for (int i = 0; i < max_pending; ++i)
-        if (pending_used[i].load()) ::unlink(pending_name[i]);
+        if (pending_used[i].load()) std::remove(pending_name[i]);
     for (int k = 0; k < 2; ++k)
         if (cleaned_signals[k] == signal_number) {
-            // The handler that was there before ours (the default: the process ends with the
-            // signal's status, as the shell expects).
-            ::sigaction(signal_number, &previous_action[k], nullptr);
-            if (previous_action[k].sa_handler != SIG_DFL && previous_action[k].sa_handler != SIG_IGN &&
-                !(previous_action[k].sa_flags & SA_SIGINFO)) {
-                previous_action[k].sa_handler(signal_number);
+            // The handler that was there before ours; the default ends the process with the
+            // signal's status, as the shell expects.
+            std::signal(signal_number, previous_handler[k]);
+            if (previous_handler[k] != SIG_DFL) {
+                if (previous_handler[k] != SIG_IGN) previous_handler[k](signal_number);
                 return;
             }
         }
-    ::raise(signal_number);
+    std::raise(signal_number);
 }
 
 void install_cleanup_once() {
     static std::once_flag once;
     std::call_once(once, [] {
         for (int k = 0; k < 2; ++k) {
-            struct sigaction current {};
-            ::sigaction(cleaned_signals[k], nullptr, &current);
-            if (current.sa_handler == SIG_IGN) continue;  // ignored on purpose (nohup): leave it so
-            struct sigaction ours {};
-            ours.sa_handler = remove_pending_and_reraise;
-            ::sigemptyset(&ours.sa_mask);
-            ::sigaction(cleaned_signals[k], &ours, &previous_action[k]);
+            const Handler before = std::signal(cleaned_signals[k], remove_pending_and_reraise);
+            if (before == SIG_ERR) continue;
+            if (before == SIG_IGN) {  // ignored on purpose (nohup): leave it so
+                std::signal(cleaned_signals[k], SIG_IGN);
+                continue;
+            }
+            previous_handler[k] = before;
         }
     });
 }
 
 /// A temporary file beside the target (so the final rename never crosses file systems),
-/// named uniquely for this process and call: two runs writing the same --out no longer share
-/// one NAME.png.tmp, which made one of them fail "No such file or directory".
+/// named uniquely for this run and call: two runs writing the same --out no longer share
+/// one NAME.png.tmp, which made one of them fail "No such file or directory". Created with
+/// fopen's "x" (exclusive), so a name another run holds is never opened twice.
 class Temporary {
 public:
     explicit Temporary(const fs::path& target) {
         install_cleanup_once();
         static std::atomic<unsigned> counter{0};
-        for (int attempt = 0; attempt < 100 && fd_ < 0; ++attempt) {
+        static const unsigned run = std::random_device{}();
+        for (int attempt = 0; attempt < 100 && !file_; ++attempt) {
+            char suffix[40];
+            std::snprintf(suffix, sizeof suffix, ".tmp-%08x-%u", run, counter++);
             path_ = target;
-            path_ += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-            fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-            if (fd_ < 0 && errno != EEXIST) break;
+            path_ += suffix;
+            errno = 0;
+            file_ = std::fopen(path_.c_str(), "wbx");
+            if (!file_ && errno != EEXIST) break;
         }
-        if (fd_ < 0) throw Error(target.string(), std::string("cannot write: ") + std::strerror(errno));
+        if (!file_) throw Error(target.string(), std::string("cannot write: ") + std::strerror(errno));
         const std::string& name = path_.native();
         for (slot_ = 0; slot_ < max_pending && name.size() < max_pending_name; ++slot_) {
             bool expected = false;
@@ -104,8 +107,8 @@ public:
     Temporary(const Temporary&) = delete;
     Temporary& operator=(const Temporary&) = delete;
     ~Temporary() {
-        if (fd_ >= 0) ::close(fd_);
-        if (!renamed_) ::unlink(path_.c_str());
+        if (file_) std::fclose(file_);
+        if (!renamed_) std::remove(path_.c_str());
         if (slot_ >= 0) {
             pending_used[slot_].store(false);
             pending_claimed[slot_].store(false);
@@ -114,28 +117,26 @@ public:
 
     /// Writes every byte and closes the file; the errno of the first failure, or 0.
     int write_all_and_close(const unsigned char* data, std::size_t size) {
+        errno = 0;
         int error = 0;
-        while (size > 0 && error == 0) {
-            const ssize_t n = ::write(fd_, data, size);
-            if (n < 0 && errno == EINTR) continue;
-            if (n <= 0) error = n < 0 ? errno : EIO;
-            else data += n, size -= static_cast<std::size_t>(n);
-        }
-        if (::close(fd_) != 0 && error == 0) error = errno;
-        fd_ = -1;
+        if (std::fwrite(data, 1, size, file_) != size) error = errno ? errno : EIO;
+        if (std::fflush(file_) != 0 && error == 0) error = errno ? errno : EIO;
+        if (std::fclose(file_) != 0 && error == 0) error = errno ? errno : EIO;  // always closed
+        file_ = nullptr;
         return error;
     }
 
     /// Moves the file into place; the errno of a failure, or 0.
     int rename_to(const fs::path& target) {
-        if (::rename(path_.c_str(), target.c_str()) != 0) return errno;
+        errno = 0;
+        if (std::rename(path_.c_str(), target.c_str()) != 0) return errno ? errno : EIO;
         renamed_ = true;
         return 0;
     }
 
 private:
     fs::path path_;
-    int fd_ = -1;
+    std::FILE* file_ = nullptr;
     int slot_ = -1;
     bool renamed_ = false;
 };

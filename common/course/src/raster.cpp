@@ -152,12 +152,15 @@ void build_edge_buffer(std::span<const glm::vec2> input, int height, EdgeSteppin
 
 namespace {
 
-/// The triangle stage once `polygon` is the triangle `clip` clipped (chapter 03).
-TriangleOutcome project_and_cull(const ClippedPolygon& polygon, const std::array<glm::vec4, 3>& clip,
-                                 ProjectionKind kind, const Viewport& viewport, const RasterOptions& options,
-                                 ScreenPolygon& out) {
+/// Both forms of clip_project_cull(): `projection`, when given, made `clip` and lends its
+/// near and far planes to the clipper.
+TriangleOutcome triangle_stage(const std::array<glm::vec4, 3>& clip, ProjectionKind kind,
+                               const Projection* projection, const Viewport& viewport,
+                               const RasterOptions& options, ScreenPolygon& out) {
     out.count = 0;
     // [triangle_stage]
+    // chapter 03: the near and far planes
+    const ClippedPolygon polygon = projection ? clip_triangle(clip, *projection) : clip_triangle(clip);
     if (polygon.count < 3) return {TriangleFate::clipped_away, false};
     const bool cut = was_cut(polygon, clip);
     for (int k = 0; k < polygon.count; ++k) {
@@ -179,14 +182,13 @@ TriangleOutcome project_and_cull(const ClippedPolygon& polygon, const std::array
 TriangleOutcome clip_project_cull(const std::array<glm::vec4, 3>& clip, ProjectionKind kind,
                                   const Viewport& viewport, const RasterOptions& options,
                                   ScreenPolygon& out) {
-    // chapter 03: the near and far planes
-    return project_and_cull(clip_triangle(clip), clip, kind, viewport, options, out);
+    return triangle_stage(clip, kind, nullptr, viewport, options, out);
 }
 
 TriangleOutcome clip_project_cull(const std::array<glm::vec4, 3>& clip, const Projection& projection,
                                   const Viewport& viewport, const RasterOptions& options,
                                   ScreenPolygon& out) {
-    return project_and_cull(clip_triangle(clip, projection), clip, projection.kind, viewport, options, out);
+    return triangle_stage(clip, projection.kind, &projection, viewport, options, out);
 }
 
 }  // namespace motor
