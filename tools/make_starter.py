@@ -63,6 +63,8 @@ LEFT_OUT = {
     "common/measure/src/reference.cpp": "the reference renderer: every stage again, in double",
     "common/measure/include/motor/reference.hpp": "the reference renderer's header",
     "tools/mistakes.cpp": "draws each classic mistake beside the right answer",
+    "tools/mutants.py": "makes each classic mistake in the solution (make mutants)",
+    "tests/mutants/": "the classic mistakes as patches on the solution's code",
     "tests/fast/": "the fast renderer's suite",
     "tests/bench/": "the benchmark of the fast and the reference renderer",
     "tests/stress/": "the stress suites, held against the reference renderer",
