@@ -14,7 +14,7 @@ MATHJAX_DIR := /usr/share/javascript/mathjax
 CHAPTERS := $(sort $(patsubst chapters/%/,%,$(wildcard chapters/[0-9][0-9]_*/)))
 CHAPTER_TARGETS := $(foreach c,$(CHAPTERS),chapter-$(firstword $(subst _, ,$(c))))
 
-.PHONY: setup configure run view test test-asan grade starter starter-check mistakes report report-results bench micro-bench fuzz memcheck assets-large clean $(CHAPTER_TARGETS) help
+.PHONY: setup configure run view test test-asan grade starter starter-check mutants mistakes report report-results bench micro-bench fuzz memcheck assets-large clean $(CHAPTER_TARGETS) help
 
 help:
 	@echo "make run          render the report's full scene (chapter 08) from the committed assets"
@@ -27,6 +27,7 @@ help:
 	@echo "make grade        run the graded suites, print points per chapter, write $(BUILD)/grade/results.json (CHAPTER=04: one; SUBMISSION=dir: a student's tree)"
 	@echo "make starter      CHAPTER=04 DEST=dir (or FROM=04): a copy with the solutions replaced by stubs"
 	@echo "make mistakes     the pictures of the classic mistakes, out/chapter-NN/mistake_*.png"
+	@echo "make mutants      make each classic mistake of tests/mutants/ in a scratch copy; every one must fail its suite (CHAPTER=04: one)"
 	@echo "make starter-check strip each chapter in turn in a copy and grade it as a student sees it (docs/grading.md)"
 	@echo "make bench        run time against error: one CSV row per variant, and the plot (out/bench/)"
 	@echo "make micro-bench  Google Benchmark of each pipeline stage on the bunny (Release)"
@@ -82,6 +83,13 @@ mistakes: configure
 	@test -f tools/mistakes.cpp || { echo "make mistakes: this is a starter copy, which has no mistakes tool (it draws each mistake beside the right answer)"; exit 1; }
 	@cmake --build $(BUILD) -j$(JOBS) --target mistakes | grep -E "error|warning" || true
 	$(BUILD)/bin/mistakes $(ARGS)
+
+# The mutants (tools/mutants.py, tests/mutants/chapter-NN.toml): each classic mistake is made
+# in a scratch copy of this tree ($(BUILD)/mutants/src, its build beside it, incremental from
+# one run to the next), and that chapter's suite must lose points for it.
+mutants: setup
+	@test -f tools/mutants.py || { echo "make mutants: this is a starter copy, which has no catalogue of mistakes (it would show the solution)"; exit 1; }
+	@python3 tools/mutants.py run --work $(BUILD)/mutants --jobs $(JOBS) $(if $(CHAPTER),--chapter $(CHAPTER))
 
 starter:
 	@test -n "$(DEST)" -a -n "$(CHAPTER)$(FROM)" || { echo "usage: make starter CHAPTER=04 DEST=dir  (or FROM=04: chapter 04 and every later one)"; exit 1; }

@@ -141,9 +141,10 @@ def check(mutants):
     return problems
 
 
-def run(cmd, log, cwd=None, timeout=None):
+def run(cmd, log, cwd=None, timeout=None, env=None):
     with open(log, "w") as out:
-        return subprocess.run(cmd, stdout=out, stderr=subprocess.STDOUT, cwd=cwd, timeout=timeout).returncode
+        return subprocess.run(cmd, stdout=out, stderr=subprocess.STDOUT, cwd=cwd, timeout=timeout,
+                              env=env).returncode
 
 
 def prepare(work, jobs, chapters):
@@ -152,7 +153,11 @@ def prepare(work, jobs, chapters):
     project_files.sync_tree(src, project_files.read_tree(ROOT, project_files.project_files(ROOT)))
     if not (build / "CMakeCache.txt").exists():
         build.mkdir(parents=True, exist_ok=True)
-        cmd = ["cmake", "-S", str(src), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release"]
+        # Release as make grade builds it, but -O1: a mutant in a header recompiles a score
+        # of files, and -O1 compiles them in two thirds of the time (the sanitizer build
+        # shows the suites pass at -O1).
+        cmd = ["cmake", "-S", str(src), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release",
+               "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG"]
         if shutil.which("ccache"):  # a mutant's file written back compiles from the cache
             cmd.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
         if run(cmd, work / "configure.log") != 0:
@@ -161,8 +166,11 @@ def prepare(work, jobs, chapters):
 
 
 def build_chapter(build, chapter, jobs, log):
+    # Paths relative to the scratch folder in ccache's keys, so that a new clone (CI's) finds
+    # what the last one compiled.
+    env = dict(os.environ, CCACHE_BASEDIR=str(build.parent))
     return run(["cmake", "--build", str(build), "-j", str(jobs), "--target", f"test-{chapter}", f"chapter-{chapter}"],
-               log) == 0
+               log, env=env) == 0
 
 
 def suite_result(build, chapter, timeout, work, only=None):
@@ -222,10 +230,13 @@ def try_mutant(m, src, build, jobs, timeout, work, points):
     mutated = original.decode().replace(m["find"], m["replace"], 1)
     path.write_text(mutated)
     try:
+        began = time.monotonic()
         if not build_chapter(build, m["chapter"], jobs, work / "build.log"):
             errors = [l for l in (work / "build.log").read_text(errors="replace").splitlines() if "error" in l][:2]
             return None, "does not compile: " + " | ".join(errors)
+        built = time.monotonic()
         failed, how = suite_result(build, m["chapter"], timeout, work)
+        timing = f" [build {built - began:.0f} s, suite {time.monotonic() - built:.0f} s]"
         if failed is None:
             fails = named_failures(build, m["chapter"], m["fails"], timeout, work)
             lost = sum(points.get(n, 0) for n in fails)
@@ -241,7 +252,7 @@ def try_mutant(m, src, build, jobs, timeout, work, points):
         elif failed:
             shown = sorted(failed)[:3]
             summary += " (" + ", ".join(shown) + (", ..." if len(failed) > 3 else "") + ")"
-        return caught, summary
+        return caught, summary + timing
     finally:
         path.write_bytes(original)  # a new mtime: the next build compiles it back (from ccache)
 

@@ -26,6 +26,13 @@ if(MOTOR_PYTHON3)
   add_test(NAME tools.starter_holds_no_answers
            COMMAND ${MOTOR_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/make_starter.py answers)
   set_tests_properties(tools.starter_holds_no_answers PROPERTIES LABELS tools TIMEOUT 120)
+  # The catalogue of mutants applies: each patch once inside its chapter's region, every
+  # region with one, the named tests declared (tools/mutants.py check; no build, under 2 s).
+  # A starter copy has no catalogue, and so no such test.
+  if(EXISTS ${PROJECT_SOURCE_DIR}/tools/mutants.py)
+    add_test(NAME tools.mutants_catalogue COMMAND ${MOTOR_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/mutants.py check)
+    set_tests_properties(tools.mutants_catalogue PROPERTIES LABELS tools TIMEOUT 60)
+  endif()
   # What the grade summary makes of a failure (explanation first, one images folder, every
   # stub named), on the failing cases of support-print-test and on made-up outputs.
   add_test(NAME tools.grade_summary
