@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
+#include <unordered_set>
 #include <sstream>
 
 #include "motor/error.hpp"
@@ -169,55 +169,94 @@ void JsonNode::expect_object() const {
     if (!value_.is_object()) fail("expected an object {...}, got " + shown());
 }
 
-Json parse_json(const std::string& text, const std::string& file) {
+namespace {
+
+// A first pass over the text as SAX events, before the tree is built: lists and objects
+// nested deeper than max_json_depth, and the first key given twice in one object (which
+// nlohmann would silently let the last one win). Not nlohmann's parser callback: its
+// end_object() looks through the whole enclosing list each time, so 100,000 lights took
+// 12 s to parse.
+class ShapeCheck : public nlohmann::json_sax<Json> {
+public:
+    explicit ShapeCheck(const std::string& file) : file_(file) {}
+
+    bool null() override { return value(); }
+    bool boolean(bool) override { return value(); }
+    bool number_integer(number_integer_t) override { return value(); }
+    bool number_unsigned(number_unsigned_t) override { return value(); }
+    bool number_float(number_float_t, const string_t&) override { return value(); }
+    bool string(string_t&) override { return value(); }
+    bool binary(binary_t&) override { return value(); }
+    bool start_object(std::size_t) override { return open(false); }
+    bool start_array(std::size_t) override { return open(true); }
+    bool end_object() override { return close(); }
+    bool end_array() override { return close(); }
+    bool key(string_t& key) override {
+        frames_.back().key = key;
+        if (!frames_.back().keys.insert(key).second && duplicate_.empty()) duplicate_ = path_of(key);
+        return true;
+    }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
+        // Rethrown as itself, so that parse_json() words it as it always has.
+        if (const auto* parse = dynamic_cast<const Json::parse_error*>(&e)) throw *parse;
+        if (const auto* range = dynamic_cast<const Json::out_of_range*>(&e)) throw *range;
+        throw Json::other_error::create(501, e.what(), nullptr);
+    }
+
+    /// The path of the first key given twice, or "".
+    const std::string& duplicate() const { return duplicate_; }
+
+private:
     struct Frame {
         bool array = false;
         int index = -1;
         std::string key;
-        std::set<std::string> keys;
+        std::unordered_set<std::string> keys;
     };
-    std::vector<Frame> frames;
-    std::string duplicate;  // path of the first repeated key
-    auto path_of = [&](const std::string& last) {
-        std::string path;
-        for (std::size_t i = 0; i + 1 < frames.size(); ++i)
-            path += frames[i].array ? "[" + std::to_string(frames[i].index) + "]"
-                                    : (path.empty() ? "" : ".") + frames[i].key;
-        return path + (path.empty() ? "" : ".") + last;
-    };
-    const Json::parser_callback_t watch = [&](int, Json::parse_event_t event, Json& parsed) {
-        using E = Json::parse_event_t;
-        const bool in_array = !frames.empty() && frames.back().array;
-        switch (event) {
-            case E::object_start:
-            case E::array_start:
-                if (in_array) ++frames.back().index;
-                if (frames.size() >= static_cast<std::size_t>(max_json_depth))
-                    throw Error(file, "lists and objects nested more than " +
-                                          std::to_string(max_json_depth) + " deep");
-                frames.push_back({event == E::array_start, -1, "", {}});
-                break;
-            case E::object_end:
-            case E::array_end:
-                if (!frames.empty()) frames.pop_back();
-                break;
-            case E::key: {
-                const std::string key = parsed.get<std::string>();
-                frames.back().key = key;
-                if (!frames.back().keys.insert(key).second && duplicate.empty())
-                    duplicate = path_of(key);
-                break;
-            }
-            case E::value:
-                if (in_array) ++frames.back().index;
-                break;
-        }
+
+    bool value() {
+        if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
         return true;
-    };
+    }
+    bool open(bool array) {
+        value();
+        if (frames_.size() >= static_cast<std::size_t>(max_json_depth))
+            throw Error(file_, "lists and objects nested more than " + std::to_string(max_json_depth) + " deep");
+        frames_.push_back({array, -1, "", {}});
+        return true;
+    }
+    bool close() {
+        if (!frames_.empty()) frames_.pop_back();
+        return true;
+    }
+    // Appended piece by piece: a chain of operator+ sets off a false -Wrestrict in GCC 12.
+    std::string path_of(const std::string& last) const {
+        std::string path;
+        for (std::size_t i = 0; i + 1 < frames_.size(); ++i) {
+            if (frames_[i].array) {
+                path.append("[").append(std::to_string(frames_[i].index)).append("]");
+            } else {
+                if (!path.empty()) path.append(".");
+                path.append(frames_[i].key);
+            }
+        }
+        if (!path.empty()) path.append(".");
+        return path.append(last);
+    }
+
+    const std::string& file_;
+    std::vector<Frame> frames_;
+    std::string duplicate_;
+};
+
+}  // namespace
+
+Json parse_json(const std::string& text, const std::string& file) {
     try {
-        Json j = Json::parse(text, watch);
-        if (!duplicate.empty()) throw Error(file, duplicate + ": key given twice");
-        return j;
+        ShapeCheck shape(file);
+        Json::sax_parse(text, &shape);
+        if (!shape.duplicate().empty()) throw Error(file, shape.duplicate() + ": key given twice");
+        return Json::parse(text);
     } catch (const Json::parse_error& e) {
         // nlohmann's text starts "[json.exception.parse_error.101] parse error at line L,
         // column C: "; the line goes into the error's place, the rest is kept.

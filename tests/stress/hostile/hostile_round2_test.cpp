@@ -375,6 +375,12 @@ TEST(HostileRound2Scene, CountsOfLightsMaterialsMeshesAreCapped) {
     EXPECT_NE(error_of([&] { motor::parse_scene(lights, "l.json", MOTOR_TEST_ASSETS_DIR); })
                   .find("l.json: lights: 257 lights, more than the 256 a scene may have"),
               std::string::npos);
+    // 100,000 lights (4 MB of JSON): nlohmann's parser callback looked through the whole list
+    // at the end of every object, 17.5 s in all; read as SAX events now, about a second here.
+    const std::string hundred_thousand = many("lights", 100000, light);
+    EXPECT_NE(error_of([&] { motor::parse_scene(hundred_thousand, "h.json", MOTOR_TEST_ASSETS_DIR); })
+                  .find("h.json: lights: 100000 lights, more than the 256"),
+              std::string::npos);
     const std::string materials = without(many("materials", motor::max_scene_materials + 1, material), "materials");
     EXPECT_NE(error_of([&] { motor::parse_scene(materials, "m.json", MOTOR_TEST_ASSETS_DIR); })
                   .find("m.json: materials: 1025 materials, more than the 1024"),
