@@ -1,5 +1,4 @@
-// Chapter 08's classic mistakes, one named test each: the mistaken version goes through
-// the same check as the real one, which must refuse it.
+// Chapter 08's classic mistakes, one named test each, on the student's own code.
 
 #include <sstream>
 
@@ -50,9 +49,10 @@ TEST(ClassicMistakes, BlueLightToggleIgnored) {
     EXPECT_FALSE(view.blue_on);
     motor::apply_view(scene, view);
     const motor::Framebuffer off = draw(scene, view.camera);
+    EXPECT_FALSE(motor::find_light(scene, "blue")->on)
+        << "after B and apply_view(), the scene's blue light is still on: apply_view() must hand "
+           "view.blue_on to the light named \"blue\"";
     EXPECT_TRUE(only_blue_went_down(on, off));
-    // The mistake: the key ignored, so the second picture is the first one.
-    EXPECT_FALSE(only_blue_went_down(on, on));
 
     motor::press_keys(view, "B", scene);  // and back on
     motor::apply_view(scene, view);

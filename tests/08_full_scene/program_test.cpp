@@ -32,7 +32,7 @@ int count_lines(const std::string& s) {
 
 // With no options: the three figures, each stage's time, the statistics.
 TEST(Program, DefaultRunWritesTheThreeFigures) {
-    motor::test::points(4);
+    motor::test::points(3);
     const fs::path dir = motor::test::output_dir();
     const auto run = run_chapter("--out '" + dir.string() + "'");
     ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -58,7 +58,7 @@ TEST(Program, DefaultRunWritesTheThreeFigures) {
 // Key 2 is camera 2; RRR is a turn of 90°; twelve Rs come back to the start exactly (see
 // transform_test: the angle is reduced in degrees, so the tolerance is zero); B is --blue off.
 TEST(Program, KeysEqualTheirOptions) {
-    motor::test::points(5);
+    motor::test::points(4);
     const fs::path dir = motor::test::output_dir();
     const motor::Image start = render_to(dir, "start.png", "");
     EXPECT_EQ(render_to(dir, "k2.png", "--keys 2").pixels,

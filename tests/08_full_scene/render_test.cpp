@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <set>
 
@@ -15,6 +16,7 @@
 #include "motor/render.hpp"
 #include "motor/scene.hpp"
 #include "motor/shading.hpp"
+#include "motor/transform.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -81,7 +83,7 @@ glm::dvec2 to_device(const glm::dvec3& c, double width, double height) {
 // pixels above it for camera 2. And the drawn silhouette spans exactly the columns and rows
 // of the bunny's projected vertices, computed here in double from the OBJ file.
 TEST(FullScene, ThreeCamerasPutTheBunnyWhereThePrintedMatricesSay) {
-    motor::test::points(5);
+    motor::test::points(4);
     const motor::Scene scene = load("scenes/report.json");
     // The normalisation done again, in double, from the file.
     const motor::Mesh raw = motor::load_obj(asset("meshes/bunny.obj"));
@@ -207,7 +209,7 @@ TEST(FullScene, BlueLightOffChangesOnlyTheBlueChannel) {
 // texture, the pixels that differ all lie where those 72 faces project; a white texture
 // read nearest gives albedo exactly 1, the same image as no texture at all.
 TEST(FullScene, TextureOnlyOnTheFacesThatCarryIt) {
-    motor::test::points(5);
+    motor::test::points(4);
     motor::Scene scene = load("scenes/report.json");
     scene.sampler.filter = motor::Filter::nearest;
     motor::RenderOptions options = motor::render_options(scene);
@@ -308,26 +310,44 @@ TEST(FullScene, NearPlaneClippingIsCounted) {
 
 // Chapter 06 draws a lit mesh its own way (Gouraud per corner, not per vertex); the full
 // pipeline must make the same pictures, within one 8-bit step where float sums round apart.
+// On the bunny (one normal per position) and on the cube with face normals, where a corner's
+// normal index is not its position index and one position has three normals (seen by
+// camera 2, untextured, the cube's own turn done beforehand so both draw the same mesh).
 TEST(FullScene, AgreesWithChapter06sDrawLitMesh) {
     motor::test::points(3);
-    motor::Scene scene = load("scenes/bench.json");
-    const motor::SceneObject& o = scene.objects[0];
-    for (motor::ShadingMode mode :
-         {motor::ShadingMode::flat, motor::ShadingMode::gouraud, motor::ShadingMode::phong}) {
-        scene.shading = mode;
-        const motor::Image ours = draw(scene, 0).to_image();
-        motor::Framebuffer theirs(400, 400);
-        motor::ShadingOptions so;
-        so.mode = mode;
-        motor::Projection p = scene.cameras[0].projection;
-        p.aspect = 1.0f;
-        motor::draw_lit_mesh(o.mesh, scene.materials[0].material, scene.lighting,
-                             scene.cameras[0].world_to_camera, p, so, theirs);
-        const motor::ImageError e = motor::compare_images(ours, theirs.to_image());
-        EXPECT_LE(e.max_abs, 1) << static_cast<int>(mode);
-        EXPECT_EQ(e.coverage_mismatch, 0) << static_cast<int>(mode);
-        EXPECT_LT(e.pct_diff, 0.1) << static_cast<int>(mode);
+    motor::Scene bench = load("scenes/bench.json");
+    motor::Scene cube = load("scenes/cube.json");
+    {
+        motor::SceneObject& o = cube.objects[0];
+        const glm::mat4 model = motor::model_matrix(o.rotation, o.translation, o.turn_y);
+        for (glm::vec3& p : o.mesh.positions) p = glm::vec3(model * glm::vec4(p, 1.0f));
+        for (const motor::Triangle& t : o.mesh.triangles)
+            o.mesh.normals[t.corners[0].normal] = motor::face_normal(motor::triangle_positions(o.mesh, t));
+        o.rotation = glm::vec3(0.0f);
     }
+    const std::pair<motor::Scene*, int> cases[] = {{&bench, 0}, {&cube, 1}};
+    for (const auto& [scene, camera] : cases)
+        for (motor::ShadingMode mode :
+             {motor::ShadingMode::flat, motor::ShadingMode::gouraud, motor::ShadingMode::phong}) {
+            scene->shading = mode;
+            motor::RenderOptions options = motor::render_options(*scene);
+            options.textures = false;
+            const motor::Image ours = draw(*scene, camera, nullptr, options).to_image();
+            motor::Framebuffer theirs(400, 400);
+            motor::ShadingOptions so;
+            so.mode = mode;
+            motor::Projection p = scene->cameras[camera].projection;
+            p.aspect = 1.0f;
+            const motor::SceneObject& o = scene->objects[0];
+            motor::draw_lit_mesh(o.mesh, scene->materials[o.material].material, scene->lighting,
+                                 scene->cameras[camera].world_to_camera, p, so, theirs);
+            const motor::ImageError e = motor::compare_images(ours, theirs.to_image());
+            const std::string what = scene->file + ", shading mode " + std::to_string(static_cast<int>(mode));
+            EXPECT_LE(e.max_abs, 1) << what << ": render() and draw_lit_mesh() differ by up to " << e.max_abs
+                                    << " (8-bit) in " << e.pct_diff << "% of the pixels";
+            EXPECT_EQ(e.coverage_mismatch, 0) << what;
+            EXPECT_LT(e.pct_diff, 0.1) << what;
+        }
 }
 
 namespace {
@@ -382,7 +402,7 @@ glm::dvec3 phong_double(const glm::dvec3& p, const glm::dvec3& n, const motor::M
 // pixel must be within one 8-bit step in each channel (the two sides round nearly equal
 // values on either side of a half).
 TEST(FullScene, BenchPixelsMatchADoublePrecisionRayCast) {
-    motor::test::points(6);
+    motor::test::points(5);
     const motor::Scene scene = load("scenes/bench.json");
     const motor::Image image = draw(scene, 0).to_image();
     const motor::Mesh& mesh = scene.objects[0].mesh;
@@ -430,7 +450,7 @@ TEST(FullScene, BenchPixelsMatchADoublePrecisionRayCast) {
 
 // Figs. 8, 9 and 10 as Motor renders them, held against the images looked at and kept.
 TEST(FullScene, FiguresMatchTheirGoldenImages) {
-    motor::test::points(4);
+    motor::test::points(3);
     motor::Scene cube = load("scenes/cube.json");
     motor::test::expect_matches_golden(draw(cube, 0).to_image(), "08_full_scene_fig8_cube");
     const motor::Scene bunny = load("scenes/report.json");
@@ -445,4 +465,142 @@ TEST(FullScene, CameraOutOfRangeIsAnError) {
     motor::Framebuffer f(8, 8);
     EXPECT_THROW(motor::render(scene, 1, motor::render_options(scene), f), motor::Error);
     EXPECT_THROW(motor::render(scene, -1, motor::render_options(scene), f), motor::Error);
+}
+
+namespace {
+
+/// A scene of the cube (face normals, no texture unless `textured`), material `material`,
+/// white lights all round (so that some face's centroid sees a highlight), seen by `world_to_camera` (three rows of four numbers).
+std::string lit_cube_scene(const std::string& world_to_camera, const std::string& material, bool textured,
+                           const std::string& shading) {
+    return R"({
+      "ambient": [1, 1, 1], "shading": ")" + shading + R"(",
+      "materials": [)" + material + R"(],
+      "meshes": [{"path": "meshes/cube.obj", "normalize": "none", "normals": "faces", "rotation": [25, -35, 0],
+                  "textured_faces": ")" + (textured ? "all" : "none") + R"("}],
+      "lights": [{"name": "a", "position": [1, 1, 3]}, {"name": "b", "position": [-3, -2, 1]},
+                 {"name": "c", "position": [3, -2, 1]}, {"name": "d", "position": [-3, 2, 1]}],
+      "cameras": [{"world_to_camera": )" + world_to_camera + R"(, "fov_y": 60}]
+    })";
+}
+
+motor::ShadingMode shading_named(const std::string& name) {
+    return name == "flat" ? motor::ShadingMode::flat
+                          : name == "gouraud" ? motor::ShadingMode::gouraud : motor::ShadingMode::phong;
+}
+
+}  // namespace
+
+// The scene format takes any invertible world → camera matrix, and the report's printed
+// camera 2 is not quite a rotation. Under a matrix that scales and shears, a surface's
+// normal is not the normal carried by the matrix: it must stay perpendicular to the moved
+// surface. Here the camera scales z by ½ and shears y by z; the same cube moved into camera
+// space by hand (its corners by model-to-camera, its normals recomputed as the face normals
+// of the moved triangles, the light moved too) and drawn with the identity camera must give
+// the same picture.
+TEST(FullScene, NormalsFollowACameraThatIsNotARotation) {
+    motor::test::points(3);
+    const std::string sheared = "[[1, 0, 0, 0], [0, 1, 0.6, 0], [0, 0, 0.5, -2.5]]";
+    const std::string identity = "[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]";
+    const std::string material =
+        R"({"name": "m", "ambient": 0.1, "diffuse": 0.5, "specular": 0.7, "shininess": 8})";
+    for (const std::string shading : {"gouraud", "phong"}) {
+        const motor::Scene scene =
+            motor::parse_scene(lit_cube_scene(sheared, material, false, shading), "sheared.json", asset("scenes"));
+        motor::Scene moved = motor::parse_scene(lit_cube_scene(identity, material, false, shading), "moved.json",
+                                                asset("scenes"));
+        const motor::SceneObject& o = scene.objects[0];
+        const glm::mat4 model_to_camera =
+            scene.cameras[0].world_to_camera * motor::model_matrix(o.rotation, o.translation, o.turn_y);
+        motor::SceneObject& m = moved.objects[0];
+        m.rotation = glm::vec3(0.0f);
+        for (glm::vec3& p : m.mesh.positions) p = glm::vec3(model_to_camera * glm::vec4(p, 1.0f));
+        for (const motor::Triangle& t : m.mesh.triangles)
+            m.mesh.normals[t.corners[0].normal] = motor::face_normal(motor::triangle_positions(m.mesh, t));
+        for (motor::Light& l : moved.lighting.lights)
+            l.position = glm::vec3(scene.cameras[0].world_to_camera * glm::vec4(l.position, 1.0f));
+        const motor::Image through = draw(scene, 0).to_image();
+        const motor::Image by_hand = draw(moved, 0).to_image();
+        const motor::ImageError e = motor::compare_images(through, by_hand);
+        long long covered = 0;
+        for (const motor::Rgb8& p : by_hand.pixels) covered += p != motor::Rgb8{};
+        ASSERT_GT(covered, 10000) << shading;
+        EXPECT_EQ(e.coverage_mismatch, 0) << shading;
+        EXPECT_LE(e.max_abs, 1) << shading << ": drawn through the shearing camera, the cube differs by up to "
+                                << e.max_abs << " (8-bit) from the cube moved into camera space by hand, in "
+                                << e.pct_diff << "% of the pixels: normals go to camera space by the inverse "
+                                << "transpose of the model-view 3x3, and are renormalised";
+    }
+}
+
+// The texture's albedo multiplies the ambient and diffuse terms, never the highlight, in
+// every shading mode. Flat and Gouraud light before they know the texel, so they must keep
+// the two parts apart: with a black texture (albedo 0) the cube is left with its highlight
+// alone, which is the picture of the same cube with no texture and no ambient or diffuse
+// coefficient.
+TEST(FullScene, TexturedHighlightIsNotTintedUnderFlatAndGouraud) {
+    motor::test::points(3);
+    const std::string camera = "[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -2]]";
+    const std::string textured = R"({"name": "m", "ambient": 0.2, "diffuse": 0.5, "specular": 0.7, "shininess": 1,
+                                     "texture": "textures/material1.png"})";
+    const std::string highlight_only =
+        R"({"name": "m", "ambient": 0, "diffuse": 0, "specular": 0.7, "shininess": 1})";
+    for (const std::string shading : {"flat", "gouraud", "phong"}) {
+        motor::Scene black = motor::parse_scene(lit_cube_scene(camera, textured, true, shading), "black.json",
+                                                asset("scenes"));
+        black.materials[0].texture = std::make_shared<const motor::Texture>(motor::Texture{1, 1, {glm::vec3(0.0f)}});
+        const motor::Scene bare = motor::parse_scene(lit_cube_scene(camera, highlight_only, false, shading),
+                                                     "bare.json", asset("scenes"));
+        ASSERT_EQ(black.shading, shading_named(shading));
+        const motor::Framebuffer a = draw(black, 0), b = draw(bare, 0);
+        float brightest = 0.0f, worst = 0.0f;
+        int worst_at = -1;
+        for (std::size_t i = 0; i < a.color.size(); ++i) {
+            brightest = std::max(brightest, b.color[i].r);
+            const float d = glm::length(a.color[i] - b.color[i]);
+            if (d > worst) worst = d, worst_at = static_cast<int>(i);
+        }
+        ASSERT_GT(brightest, 0.05f) << shading << ": the scene has no highlight to look at";
+        EXPECT_LT(worst, 1e-5f) << shading << ": pixel (" << worst_at % 400 << ", " << worst_at / 400
+                                << ") of the black-textured cube is " << a.color[worst_at].r << ", expected "
+                                << b.color[worst_at].r
+                                << ", its highlight alone (0 means the albedo multiplied the specular term)";
+    }
+}
+
+// Flat shading lights a triangle once, at its centroid, with its face normal. One triangle
+// facing the eye at z = −3 (camera = world), a purely diffuse material (κ_D = 1) and a light
+// near its right corner at (2, −1, −2): n·l at the centroid (0, −⅓, −3) is
+// 1/|(2, −⅔, 1)| = 3/7 = 0.428571; at the first corner it would be 1/√10 = 0.316228.
+TEST(FullScene, FlatShadingIsLitAtTheCentroid) {
+    motor::test::points(3);
+    const std::string text = R"({
+      "ambient": [0, 0, 0], "shading": "flat",
+      "materials": [{"name": "m", "ambient": 0, "diffuse": 1, "specular": 0, "shininess": 1}],
+      "meshes": [{"path": "meshes/cube.obj", "normalize": "none", "normals": "faces", "textured_faces": "none"}],
+      "lights": [{"name": "near", "position": [2, -1, -2]}],
+      "cameras": [{"world_to_camera": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], "fov_y": 60}]
+    })";
+    motor::Scene scene = motor::parse_scene(text, "one_triangle.json", asset("scenes"));
+    motor::SceneObject& o = scene.objects[0];
+    o.mesh.positions = {{-1, -1, -3}, {1, -1, -3}, {0, 1, -3}};
+    o.mesh.normals = {{0, 0, 1}};
+    motor::Triangle t;
+    t.corners = {motor::Corner{0, 0, -1}, motor::Corner{1, 0, -1}, motor::Corner{2, 0, -1}};
+    o.mesh.triangles = {t};
+    motor::build_shading_vertices(o.mesh, o.vertices, o.triangle_vertices);
+    const motor::Framebuffer f = draw(scene, 0);
+    const double expected = 3.0 / 7.0;
+    long long covered = 0;
+    for (int y = 0; y < f.height; ++y)
+        for (int x = 0; x < f.width; ++x) {
+            if (!f.covered(x, y)) continue;
+            ++covered;
+            const float got = f.color[f.index(x, y)].r;
+            ASSERT_NEAR(got, expected, 1e-6)
+                << "pixel (" << x << ", " << y << "): flat colour " << got << ", expected " << expected
+                << " = n·l at the centroid (0, -1/3, -3) towards the light (2, -1, -2); 0.316228 is n·l at the "
+                   "first corner";
+        }
+    EXPECT_GT(covered, 1000);
 }

@@ -55,7 +55,7 @@ const double focal_60 = 1.0 / std::tan(3.14159265358979323846 / 6.0);
 // report.json holds the report's numbers as Motor reads them (chapters 02 and 06): the two
 // materials, the two lights, and the three cameras exactly as report_camera() gives them.
 TEST(SceneFile, ReportSceneHoldsTheReportsNumbers) {
-    motor::test::points(4);
+    motor::test::points(3);
     const motor::Scene scene = load("scenes/report.json");
     EXPECT_EQ(scene.width, 400);
     EXPECT_EQ(scene.height, 400);
@@ -349,7 +349,7 @@ TEST(SceneFile, BaseSceneOfTheErrorTableIsValid) {
 
 // Every mistake names its place in the file, as the reader would look for it.
 TEST(SceneFile, EachMistakeIsReportedByItsPath) {
-    motor::test::points(5);
+    motor::test::points(4);
     const BadCase cases[] = {
         {"/lights/1/color", "[1, 2]", "bad.json: lights[1].color: expected 3 numbers, got [1,2]"},
         {"/lights/1/color", "\"blue\"",

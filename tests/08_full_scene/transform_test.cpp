@@ -45,7 +45,7 @@ TEST(Transform, EachRotationTurnsCounterClockwiseSeenFromItsAxis) {
 // R = Rx·Ry·Rz: on a column vector z acts first. A hand-traced case: x=90, y=90, z=0 takes
 // +x first about y (to −z), then about x (−z goes to +y).
 TEST(Transform, EulerOrderIsXYZOnTheObjectsOwnAxes) {
-    motor::test::points(4);
+    motor::test::points(3);
     expect_near(apply(motor::euler_rotation({90, 90, 0}), {1, 0, 0}), {0, 1, 0}, 1e-6f);
     // The other order (y after x) would give +x → +x → −z instead.
     expect_near(apply(motor::rotation_y(90) * motor::rotation_x(90), {1, 0, 0}), {0, 0, -1}, 1e-6f);
