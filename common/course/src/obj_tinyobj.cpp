@@ -64,13 +64,12 @@ TinyObj run_tinyobjloader(std::string_view text, const std::string& name) {
     throw Error(name, line, "tinyobjloader and the validation pass disagree: " + what);
 }
 
-// One corner from tinyobjloader's 0-based indices (-1 where absent), checked once more
-// against the arrays so that no later stage can read out of bounds. Its normal index goes
-// through `normal_of` (the file's normals without the zero ones, -1 for those), or is
+// One corner as the validation pass resolved it (0-based, -1 where absent), checked once
+// more against the arrays so that no later stage can read out of bounds. Its normal index
+// goes through `normal_of` (the file's normals without the zero ones, -1 for those), or is
 // dropped when the file defines no normals at all.
-Corner to_corner(const tinyobj::index_t& index, const Mesh& mesh, const std::vector<int>& normal_of,
-                 const ObjCheck& checked, const std::string& name, int line) {
-    Corner c{index.vertex_index, index.normal_index, index.texcoord_index};
+Corner to_corner(Corner c, const Mesh& mesh, const std::vector<int>& normal_of, const ObjCheck& checked,
+                 const std::string& name, int line) {
     const auto inside = [](int i, std::size_t size, bool optional) {
         return (optional && i == -1) || (i >= 0 && static_cast<std::size_t>(i) < size);
     };
@@ -126,7 +125,9 @@ void copy_arrays(const tinyobj::attrib_t& attrib, const ObjCheck& checked, Mesh&
     }
 }
 
-// Every face of every shape, in file order (tinyobjloader keeps it), cut into triangles.
+// Every face of every shape, in file order (tinyobjloader keeps it), cut into triangles. The
+// corners are the validation pass's (the indices chapter 01 resolves); tinyobjloader's are
+// only counted, to be sure both read the same faces.
 void copy_faces(const std::vector<tinyobj::shape_t>& shapes, const ObjCheck& checked, Mesh& mesh,
                 const std::vector<int>& normal_of, const std::string& name) {
     std::size_t triangles = 0;
@@ -136,6 +137,7 @@ void copy_faces(const std::vector<tinyobj::shape_t>& shapes, const ObjCheck& che
     std::vector<glm::vec3> positions;   // the same corners' positions
     std::vector<PolygonTriangle> cut;   // what triangulate_polygon made of them
     std::size_t k = 0;                  // the face's number in the file, for its ObjFace
+    std::size_t next = 0;               // its first corner in checked.corners
     for (const tinyobj::shape_t& shape : shapes) {
         std::size_t first = 0;  // the face's first corner in shape.mesh.indices
         for (const unsigned char count : shape.mesh.num_face_vertices) {
@@ -143,20 +145,21 @@ void copy_faces(const std::vector<tinyobj::shape_t>& shapes, const ObjCheck& che
             // corners says 44. The validation pass's count is the true one.
             const std::size_t n = k < checked.faces.size() ? static_cast<std::size_t>(checked.faces[k].corners) : 0;
             if (k >= checked.faces.size() || static_cast<unsigned char>(n) != count ||
-                first + n > shape.mesh.indices.size())
+                first + n > shape.mesh.indices.size() || next + n > checked.corners.size())
                 disagree(name, k < checked.faces.size() ? checked.faces[k].line : 0,
                          "they see different faces");
             const ObjFace& face = checked.faces[k];
             corners.clear();
             positions.clear();
             for (std::size_t i = 0; i < n; ++i) {
-                corners.push_back(to_corner(shape.mesh.indices[first + i], mesh, normal_of, checked, name, face.line));
+                corners.push_back(to_corner(checked.corners[next + i], mesh, normal_of, checked, name, face.line));
                 positions.push_back(mesh.positions[static_cast<std::size_t>(corners.back().position)]);
             }
             triangulate_polygon(positions, cut);
             for (const PolygonTriangle& t : cut)
                 mesh.triangles.push_back({{corners[t[0]], corners[t[1]], corners[t[2]]}, face.group});
             first += n;
+            next += n;
             ++k;
         }
     }

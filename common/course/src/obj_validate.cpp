@@ -131,9 +131,9 @@ private:
 
     double coordinate(std::string_view word) const;
     void element(ObjElement kind);
-    void corners(std::size_t at_least, const char* what);
+    void corners(std::size_t at_least, const char* what, std::vector<Corner>* resolved = nullptr);
     int resolve(std::string_view index, std::string_view corner, ObjElement kind) const;
-    unsigned corner_form(std::string_view corner);
+    unsigned corner_form(std::string_view corner, Corner& resolved);
     void face();
     void start_group();
     void use_material();
@@ -276,9 +276,10 @@ int Validator::resolve(std::string_view index, std::string_view corner, ObjEleme
 }
 // [resolve]
 
-// Checks a corner "v", "v/vt", "v//vn" or "v/vt/vn" and returns its form: bit 0 set when it
-// has a vt, bit 1 when it has a vn.
-unsigned Validator::corner_form(std::string_view corner) {
+// Checks a corner "v", "v/vt", "v//vn" or "v/vt/vn", puts its 0-based indices in `resolved`
+// (−1 for a part it does not have) and returns its form: bit 0 set when it has a vt, bit 1
+// when it has a vn.
+unsigned Validator::corner_form(std::string_view corner, Corner& resolved) {
     std::array<std::string_view, 3> part{};
     std::size_t parts = 0, start = 0;
     for (;;) {
@@ -291,35 +292,41 @@ unsigned Validator::corner_form(std::string_view corner) {
     // "1/" and "1/2/" name a slot and leave it empty; only the vt of "v//vn" may be empty.
     if (part[0].empty() || (parts == 2 && part[1].empty()) || (parts == 3 && part[2].empty()))
         fail("corner " + quoted(corner) + " is malformed (the forms are v, v/vt, v//vn, v/vt/vn)");
-    resolve(part[0], corner, obj_position);
-    if (!part[1].empty()) resolve(part[1], corner, obj_uv);
+    resolved = Corner{};
+    resolved.position = resolve(part[0], corner, obj_position);
+    if (!part[1].empty()) resolved.uv = resolve(part[1], corner, obj_uv);
     // Some exporters write v//vn corners in a file without a single `vn`: the normals are
     // dropped (and computed), where a normal index out of the range of those defined stays
     // an error.
     if (!part[2].empty() && checked_.counts[obj_normal] == 0) {
         undefined_normals_.add(line_);
     } else if (!part[2].empty()) {
-        resolve(part[2], corner, obj_normal);
+        resolved.normal = resolve(part[2], corner, obj_normal);
     }
     return (part[1].empty() ? 0u : 1u) | (part[2].empty() ? 0u : 2u);
 }
 
-// The corners of an `f`, `l` or `p` statement: at least `at_least`, all of one form.
-void Validator::corners(std::size_t at_least, const char* what) {
+// The corners of an `f`, `l` or `p` statement: at least `at_least`, all of one form; a
+// face's, resolved, are appended to `resolved` (the mesh is built from them).
+void Validator::corners(std::size_t at_least, const char* what, std::vector<Corner>* resolved) {
     const std::size_t n = words_.size() - 1;
     if (n < at_least)
         fail(std::string(what) + " needs at least " + std::to_string(at_least) + " corners, found " +
              std::to_string(n));
-    const unsigned form = corner_form(words_[1]);
-    for (std::size_t i = 2; i < words_.size(); ++i)
-        if (corner_form(words_[i]) != form)
+    Corner corner;
+    const unsigned form = corner_form(words_[1], corner);
+    if (resolved) resolved->push_back(corner);
+    for (std::size_t i = 2; i < words_.size(); ++i) {
+        if (corner_form(words_[i], corner) != form)
             fail("corner " + quoted(words_[i]) + " is not of the same form as the first corner " +
                  quoted(words_[1]));
+        if (resolved) resolved->push_back(corner);
+    }
 }
 
 // An `f` line: checked corners, then recorded with the group it belongs to.
 void Validator::face() {
-    corners(3, "a face");
+    corners(3, "a face", &checked_.corners);
     const int n = static_cast<int>(words_.size() - 1);
     if (n > max_obj_face_corners)
         fail("a face has at most " + std::to_string(max_obj_face_corners) +

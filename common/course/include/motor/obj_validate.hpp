@@ -3,8 +3,9 @@
 /// \brief The validation pass of the OBJ loader (obj.hpp): every line of an OBJ text
 /// checked before tinyobjloader reads it, the first bad one refused with its file and line.
 ///
-/// It is not a second parser of the data: it decides yes or no and keeps only what
-/// tinyobjloader drops (the line of each element and face, the `usemtl` names).
+/// It is not a second parser of the numbers: it decides yes or no, resolves every face
+/// corner's indices (the mesh is built from those, and tinyobjloader's are only counted),
+/// and keeps what tinyobjloader drops (the line of each element and face, the `usemtl` names).
 
 #include <array>
 #include <string>
@@ -34,6 +35,9 @@ struct ObjCheck {
     std::array<int, 3> counts{};            ///< `v`, `vt`, `vn` lines (indexed by ObjElement)
     std::array<std::vector<int>, 3> lines;  ///< the line of each `v`, `vt`, `vn`, for messages
     std::vector<ObjFace> faces;             ///< every `f`, in file order
+    /// The corners of every face, in file order, as resolve() made them: 0-based indices,
+    /// −1 where the corner names no uv or normal. The mesh's corners are these.
+    std::vector<Corner> corners;
     std::vector<Group> groups;              ///< the runs of faces, in file order
     std::vector<bool> zero_normal;          ///< per `vn`: true for (0, 0, 0), which has no direction
     bool normals_undefined = false;  ///< faces name normals and the file defines none: dropped
