@@ -413,13 +413,6 @@ TriangleOutcome clip_project_cull(const std::array<glm::vec4, 3>& clip, const Pr
                                   const Viewport& viewport, const RasterOptions& options,
                                   ScreenPolygon& out);
 
-/// The same for clip coordinates made by `projection`, whose near and far planes then cut
-/// far-off triangles exactly (clip_triangle(clip, projection)): what render() and the fast
-/// renderer call.
-TriangleOutcome clip_project_cull(const std::array<glm::vec4, 3>& clip, const Projection& projection,
-                                  const Viewport& viewport, const RasterOptions& options,
-                                  ScreenPolygon& out);
-
 /// Calls `piece(vertices, bary)` for each triangle of the polygon's fan, with its three
 /// device vertices and their weights on the original triangle.
 template <class Piece>
