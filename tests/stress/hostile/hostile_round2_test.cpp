@@ -544,6 +544,16 @@ TEST(HostileRound2Messages, SymlinkLoopsAndUnreadableFilesSayWhy) {
     const fs::path dir = motor::test::output_dir();
     fs::create_symlink(dir / "loop_b", dir / "loop_a");
     fs::create_symlink(dir / "loop_a", dir / "loop_b");
+    // Removed however the test ends: a loop left in the build folder trips up the tools that
+    // walk it (Doxygen's search for snippets).
+    struct RemoveLoop {
+        fs::path dir;
+        ~RemoveLoop() {
+            std::error_code ec;
+            fs::remove(dir / "loop_a", ec);
+            fs::remove(dir / "loop_b", ec);
+        }
+    } remove_loop{dir};
     const auto run = run_program(MOTOR_CHAPTER_08, "--scene " + quoted(dir / "loop_a"));
     expect_one_line_error(run, "chapter-08", "Too many levels of symbolic links");
     EXPECT_NE(error_of([&] { motor::load_scene(dir / "loop_a"); }).find("cannot be examined: Too many levels"), std::string::npos);
