@@ -279,7 +279,10 @@ def split_failure(text):
     # EXPECT_TRUE(check(...)) on a testing::AssertionResult: the check's own words are in
     # "Actual: false (...)".
     said = [m.group(1) for v in values for m in [re.match(r"^\s*Actual: false \((.+)\)$", v)] if m]
-    return where, values, explanation or said
+    # EXPECT_THROW, EXPECT_NO_THROW on a stub: "Actual: it throws motor::NotImplemented with
+    # description "chapter 02 is not implemented yet: ..."".
+    stub = [m.group(1) for v in values for m in [re.search(r'description "(.*' + NOT_WRITTEN + r'.*)"', v)] if m]
+    return where, values, explanation or said or stub
 
 
 def values_line(values):

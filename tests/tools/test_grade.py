@@ -83,6 +83,12 @@ class SplitFailure(unittest.TestCase):
         self.assertEqual(values, [])
         self.assertEqual(explanation, ["chapter 04 is not implemented yet: write walk_edge() "
                                        "(common/course/src/raster.cpp:39)"])
+        _, _, thrown = grade.split_failure(
+            'f.cpp:9\nExpected: motor::look_at_frame(e, t, y) doesn\'t throw an exception.\n  Actual: it throws '
+            'motor::NotImplemented with description "chapter 02 is not implemented yet: write look_at_frame() '
+            '(common/course/src/camera.cpp:48)".')
+        self.assertEqual(thrown, ["chapter 02 is not implemented yet: write look_at_frame() "
+                                  "(common/course/src/camera.cpp:48)"])
         _, _, other = grade.split_failure('unknown file\nC++ exception with description "bad" thrown in the test body.')
         self.assertEqual(other, ["the test stopped at an exception: bad"])
 
