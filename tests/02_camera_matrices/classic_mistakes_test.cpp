@@ -132,4 +132,10 @@ TEST(ClassicMistakes, LookAtFrameLeftHanded) {
     EXPECT_NEAR(t.x, 0.0f, 1e-5f);
     EXPECT_NEAR(t.y, 0.0f, 1e-5f);
     EXPECT_LT(t.z, 0.0f) << "the target is behind the camera";
+    // And the camera is not upside down: its up axis leans the way of the up it was given.
+    // (right = back × up flips right, and then up = back × right flips up: still a
+    // right-handed frame, but rolled half a turn.)
+    EXPECT_GT(glm::dot(f.up, up), 0.0f) << "the camera's up axis (" << f.up.x << ", " << f.up.y << ", " << f.up.z
+                                        << ") points away from the given up (0, 1, 0): right must be up x back";
+    EXPECT_GT(f.right.x, 0.0f) << "seen from (1, 2, 3) looking at the origin, the camera's right axis points towards +x";
 }

@@ -81,31 +81,36 @@ TEST(ClassicMistakes, DepthKeyIsOneOverZNotZ) {
 }
 
 // A corner made by cutting an edge must lie exactly on the plane that cut it: z = −w on the
-// near plane, z = w on the far one. The interpolation z_in + t·(z_out − z_in) rounds, and
-// left as it is the corner sits a hair outside about half the time: the next stage then
-// sees a corner outside the volume it was just clipped to (and clipping again would cut
-// again). Random triangles through both planes: every new corner must be on one of them.
+// near plane, z = w on the far one. The interpolation z_in + t·(z_out − z_in) rounds, and a
+// corner far off (more than 4096 near distances away, which clip_triangle(clip, projection)
+// measures from w) gives a t for which z + w is not 0 at all: left as it is, the corner sits
+// outside the volume it was just clipped to. Random triangles through both planes, ordinary
+// ones and ground-plane-sized ones: every new corner must be exactly on one of them.
 TEST(ClassicMistakes, ClippedCornerNotSnappedOntoThePlane) {
     motor::test::points(2);
     std::mt19937 random(2022);
-    std::uniform_real_distribution<float> xy(-3.0f, 3.0f), z(-120.0f, 2.0f);
-    const glm::mat4 m = motor::projection_matrix(motor::perspective_fov(60.0f, 1.0f, 0.1f, 100.0f));
+    const motor::Projection projection = motor::perspective_fov(60.0f, 1.0f, 0.1f, 100.0f);
+    const glm::mat4 m = motor::projection_matrix(projection);
     int cut_corners = 0;
-    for (int n = 0; n < 2000; ++n) {
-        std::array<glm::vec4, 3> clip;
-        for (glm::vec4& c : clip) c = m * glm::vec4(xy(random), xy(random), z(random), 1.0f);
-        const motor::ClippedPolygon polygon = motor::clip_triangle(clip);
-        for (int k = 0; k < polygon.count; ++k) {
-            const motor::ClipVertex& v = polygon.corners[k];
-            const bool original = v.bary == glm::vec3(1, 0, 0) || v.bary == glm::vec3(0, 1, 0) || v.bary == glm::vec3(0, 0, 1);
-            if (original) continue;
-            ++cut_corners;
-            ASSERT_TRUE(v.clip.z == -v.clip.w || v.clip.z == v.clip.w)
-                << "triangle " << n << ", corner " << k << " (made by a cut, weights " << v.bary.x << ", " << v.bary.y
-                << ", " << v.bary.z << "): z = " << v.clip.z << ", w = " << v.clip.w << ", so z + w = " << v.clip.z + v.clip.w
-                << " and z - w = " << v.clip.z - v.clip.w << "; a cut corner must be put exactly on its plane "
-                << "(z = -w on the near plane, z = w on the far one)";
+    for (const float extent : {3.0f, 1e6f}) {
+        std::uniform_real_distribution<float> xy(-extent, extent), z(-120.0f * extent / 3.0f, 2.0f);
+        for (int n = 0; n < 2000; ++n) {
+            std::array<glm::vec4, 3> clip;
+            for (glm::vec4& c : clip) c = m * glm::vec4(xy(random), xy(random), z(random), 1.0f);
+            const motor::ClippedPolygon polygon = motor::clip_triangle(clip, projection);
+            for (int k = 0; k < polygon.count; ++k) {
+                const motor::ClipVertex& v = polygon.corners[k];
+                const bool original =
+                    v.bary == glm::vec3(1, 0, 0) || v.bary == glm::vec3(0, 1, 0) || v.bary == glm::vec3(0, 0, 1);
+                if (original) continue;
+                ++cut_corners;
+                ASSERT_TRUE(v.clip.z == -v.clip.w || v.clip.z == v.clip.w)
+                    << "triangle " << n << " of extent " << extent << ", corner " << k << " (made by a cut, weights "
+                    << v.bary.x << ", " << v.bary.y << ", " << v.bary.z << "): z = " << v.clip.z << ", w = " << v.clip.w
+                    << ", so z + w = " << v.clip.z + v.clip.w << " and z - w = " << v.clip.z - v.clip.w
+                    << "; a cut corner must be put exactly on its plane (z = -w on the near plane, z = w on the far one)";
+            }
         }
     }
-    EXPECT_GT(cut_corners, 500) << "the random triangles should cross the planes often";
+    EXPECT_GT(cut_corners, 1000) << "the random triangles should cross the planes often";
 }

@@ -93,7 +93,7 @@ TEST_F(Chapter03, ImagesMatchTheirGoldens) {
 }
 
 TEST_F(Chapter03, PointsLandWhereAnIndependentProjectionPutsThem) {
-    motor::test::points(5);
+    motor::test::points(4);
     ASSERT_EQ(run_.exit_code, 0) << run_.err;
     const motor::Image im = image("bunny_camera1_points");
     const std::vector<glm::dvec2> vertices = camera1_vertices_on_device();
@@ -139,6 +139,29 @@ TEST_F(Chapter03, CameraTwoAsPrintedSeesNothingAndAsIntendedCutsTheEars) {
     }
     EXPECT_GT(top, 0);
     EXPECT_EQ(bottom, 0);
+}
+
+// The floor of the near-plane figure (x ∈ [−3, 3] by 1, z from −4 by 1.1 to 4.8: six
+// squares, twelve triangles a row) seen by camera 1 at z = 2 with its near plane at 0.1, so
+// at world z = 1.9. Counted here row by row: a row of squares wholly in front of that line
+// is twelve whole triangles, one wholly behind it twelve dropped, the row across it twelve
+// cut, whether a triangle keeps one corner (a smaller triangle) or two (a quadrilateral).
+TEST_F(Chapter03, FloorTrianglesAreCountedWholeCutAndDropped) {
+    motor::test::points(1);
+    ASSERT_EQ(run_.exit_code, 0) << run_.err;
+    int whole = 0, cut = 0, dropped = 0;
+    for (int k = 0; k < 8; ++k) {
+        const double z0 = -4.0 + 1.1 * k, z1 = -4.0 + 1.1 * (k + 1), near_z = 2.0 - 0.1;
+        (z1 < near_z ? whole : z0 > near_z ? dropped : cut) += 12;
+    }
+    const std::string want = "triangles " + std::to_string(whole) + " whole, " + std::to_string(cut) + " cut, " +
+                             std::to_string(dropped) + " dropped";
+    const std::size_t at = run_.out.find("floor behind the eye");
+    ASSERT_NE(at, std::string::npos) << run_.out;
+    const std::string line = run_.out.substr(at, run_.out.find('\n', at) - at);
+    EXPECT_NE(line.find(want), std::string::npos)
+        << "the floor's line says \"" << line << "\", expected \"" << want << "\": a triangle cut down to a "
+        << "smaller triangle (two corners behind the near plane) is cut too, though it still has three corners";
 }
 
 TEST_F(Chapter03, NoLineComesFromBehindTheEye) {

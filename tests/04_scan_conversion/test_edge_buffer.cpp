@@ -219,15 +219,15 @@ TEST(EdgeBuffer, HugeCoordinatesStayOnTheDevice) {
 
 // The exact walk multiplies grid coordinates: beyond 2^29 doubled grid units (about a
 // million pixels at 8 sub-pixel bits) its 64-bit products overflow, so such an edge must
-// take the float path. This triangle's left edge is the line x = −6e6, far past that range:
-// on every row the exact walk's numerator, the edge's distance times its height, is about
-// 2e19 and wraps around. Its corners are on the 1/256 grid, so snapping moves nothing, and
+// take the float path. This triangle's left edge is the line x = −4e6, far past that range:
+// the exact walk's numerator, the edge's distance times its height, is about −1.3e19, which
+// wraps around to a large positive number (its first pixel would be near x = 1.9e6). Its corners are on the 1/256 grid, so snapping moves nothing, and
 // no pixel centre is near its right edges: drawn with 8 sub-pixel bits it must cover
 // exactly what it covers on the float path alone (subpixel_bits = −1).
 TEST(EdgeBuffer, EdgesBeyondTheFixedPointRangeTakeTheFloatPath) {
     test::points(1);
     const int w = 48, h = 40;
-    const Tri t{glm::vec2(-6e6f, -6e6f), glm::vec2(20.25f, 17.75f), glm::vec2(-6e6f, 6e6f)};
+    const Tri t{glm::vec2(-4e6f, -6e6f), glm::vec2(20.25f, 17.75f), glm::vec2(-4e6f, 6e6f)};
     motor::RasterOptions float_path;
     float_path.subpixel_bits = -1;
     const std::vector<char> drawn = covered_mask(t, w, h), expected = covered_mask(t, w, h, float_path);
@@ -238,7 +238,7 @@ TEST(EdgeBuffer, EdgesBeyondTheFixedPointRangeTakeTheFloatPath) {
             covered += expected[i];
             ASSERT_EQ(drawn[i], expected[i])
                 << "pixel (" << x << ", " << y << ") is " << (drawn[i] ? "covered" : "missed") << " with 8 sub-pixel bits and "
-                << (expected[i] ? "covered" : "missed") << " on the float path. The left edge is the line x = -6e6: "
+                << (expected[i] ? "covered" : "missed") << " on the float path. The left edge is the line x = -4e6: "
                 << "an edge that long overflows the 64-bit exact walk, and must take the float path";
         }
     EXPECT_GT(covered, 300) << "the triangle covers the device's left part up to its corner (20.25, 17.75)";
