@@ -78,11 +78,13 @@ grade: configure
 	@python3 tools/grade.py --build $(BUILD) --jobs $(JOBS) $(if $(CHAPTER),--chapter $(CHAPTER)) \
 	  $(if $(SUBMISSION),--submission $(SUBMISSION)) $(if $(KEEP),--keep)
 
-# The pictures of the classic mistakes, into out/chapter-NN/mistake_*.png (the chapters' pages).
-mistakes: configure
-	@test -f tools/mistakes.cpp || { echo "make mistakes: this is a starter copy, which has no mistakes tool (it draws each mistake beside the right answer)"; exit 1; }
-	@cmake --build $(BUILD) -j$(JOBS) --target mistakes | grep -E "error|warning" || true
-	$(BUILD)/bin/mistakes $(ARGS)
+# The pictures of the classic mistakes, into out/chapter-NN/mistake_*.png (the chapters' pages):
+# each mutant of tests/mutants/ that has a picture is made in make mutants' scratch tree, and
+# its chapter's program run without and with it, so each picture is what the student would
+# see. Nothing is redrawn when the last make mutants drew them from this very tree.
+mistakes: setup
+	@test -f tools/mutants.py || { echo "make mistakes: this is a starter copy, which has no catalogue of mistakes to draw (it would show the solution)"; exit 1; }
+	@python3 tools/mutants.py pictures --work $(BUILD)/mutants --jobs $(JOBS)
 
 # The mutants (tools/mutants.py, tests/mutants/chapter-NN.toml): each classic mistake is made
 # in a scratch copy of this tree ($(BUILD)/mutants/src, its build beside it, incremental from
@@ -111,9 +113,9 @@ REPORT_DIR = $(BUILD)/report
 report: configure
 	@test -d common/fast || { echo "make report: this is a starter copy: the report shows the fast and the reference renderer, which it leaves out; read each chapter's text in chapters/NN_name/README.md"; exit 1; }
 	@tools/setup.sh --all
-	cmake --build $(BUILD) -j$(JOBS) --target $(CHAPTER_TARGETS) mistakes
+	cmake --build $(BUILD) -j$(JOBS) --target $(CHAPTER_TARGETS)
 	@for c in $(CHAPTER_TARGETS); do echo "report: running $$c"; $(BUILD)/bin/$$c >/dev/null || exit 1; done
-	@echo "report: the classic mistakes"; $(BUILD)/bin/mistakes >/dev/null
+	@echo "report: the classic mistakes"; $(MAKE) --no-print-directory mistakes BUILD=$(BUILD)
 	@echo "report: Fig. 7, the window"; python3 tools/fig7_window.py --program $(BUILD)/bin/chapter-08 \
 	  --out out/chapter-08/fig7_window.png >/dev/null; rc=$$?; test $$rc -eq 0 -o $$rc -eq 77
 	@echo "report: the program outputs the texts quote"; tools/report_outputs.sh $(BUILD) $(REPORT_DIR)/include

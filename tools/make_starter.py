@@ -10,8 +10,8 @@ Usage:
   make_starter.py copy --dest DIR (--chapter NN | --from NN)
       DIR gets the project (git's files, no build folders) with chapter NN's regions
       stripped, or with --from NN those of NN and every later chapter, and without the
-      files of LEFT_OUT (the fast and the reference renderer, the mistakes tool and their
-      suites), which would show the answers. The copy names no path of this tree: `make
+      files of LEFT_OUT (the fast and the reference renderer, the mutants and their suites),
+      which would show the answers. The copy names no path of this tree: `make
       grade` in it grades it as it is, and `make grade SUBMISSION=DIR` here grades it with
       this tree's code for the other chapters (tools/grade.py --submission).
   make_starter.py list
@@ -62,7 +62,6 @@ LEFT_OUT = {
     "common/fast/": "the fast renderer evaluates every chapter's formulas in its own loops",
     "common/measure/src/reference.cpp": "the reference renderer: every stage again, in double",
     "common/measure/include/motor/reference.hpp": "the reference renderer's header",
-    "tools/mistakes.cpp": "draws each classic mistake beside the right answer",
     "tools/mutants.py": "makes each classic mistake in the solution (make mutants)",
     "tests/mutants/": "the classic mistakes as patches on the solution's code",
     "tests/fast/": "the fast renderer's suite",

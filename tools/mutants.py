@@ -3,7 +3,8 @@
 a graded suite must catch.
 
 Usage: mutants.py check                 the catalogue applies and covers every region (no build)
-       mutants.py run [--chapter NN] [--only NAME] [--work DIR] [--jobs N] [--timeout S]
+       mutants.py run [--chapter NN] [--only NAME] [--pictures] [--work DIR] [--jobs N] [--timeout S]
+       mutants.py pictures                make mistakes: the mutants' pictures, unless out/ has this tree's
        mutants.py list [--chapter NN]
 
 The catalogue is tests/mutants/chapter-NN.toml, one [[mutant]] table a mistake:
@@ -16,6 +17,8 @@ The catalogue is tests/mutants/chapter-NN.toml, one [[mutant]] table a mistake:
     replace = '''if (b.y > a.y) std::swap(a, b);'''  #   solution region of chapter NN
     fails = ["EdgeBuffer.WalksFromTheTopVertex"]  # tests that must fail (at least one)
     # equivalent = "why no output the course observes changes"  (then it does not count)
+    # picture = { name = "walk_from_the_bottom", image = "bunny_flat.png" }  (optional;
+    #   also program = "NN", the chapter program that draws it, and args = [...])
 
 `run` copies the project into a scratch tree (WORK/src, only what changed since the last
 run, so that its build WORK/build stays incremental), checks that every chapter's suite
@@ -24,8 +27,15 @@ runs test-NN, and writes the file back. A mutant is caught when the suite loses 
 make grade's terms (a test worth points fails, crashes or hangs) and every test it names
 fails. One line a mutant, then `mutants: caught X of Y`. Exits 1 when a mutant survives, a
 named test passes, or the catalogue does not apply.
+
+A mutant with a picture is what the student would see: its chapter program (or `program`),
+built with the mistake, is run with `args` and `--out`, and out/chapter-NN/mistake_NAME.png
+puts its `image` beside the same program's image without the mistake. A run that draws every
+picture records the tree it drew them from (out/mistakes.stamp), so that `pictures` (make
+mistakes, make report) redraws nothing while the tree is unchanged.
 """
 import argparse
+import hashlib
 import json
 import os
 import pathlib
@@ -43,6 +53,7 @@ import solution_regions  # noqa: E402
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 CATALOGUE = ROOT / "tests" / "mutants"
 KEYS = {"name", "says", "file", "find", "replace", "fails", "equivalent", "picture"}
+PICTURE_KEYS = {"name", "program", "args", "image"}
 MINIMUM = 80  # the catalogue's promised size (docs/grading.md)
 
 
@@ -72,6 +83,10 @@ def load(chapter=None):
                 raise CatalogueError(f"{where}: the name {m['name']} is taken")
             if not m.get("fails") and "equivalent" not in m:
                 raise CatalogueError(f"{where} ({m['name']}): name the tests that must fail (fails = [...])")
+            if "picture" in m and (not isinstance(m["picture"], dict) or {"name", "image"} - m["picture"].keys()
+                                   or m["picture"].keys() - PICTURE_KEYS):
+                raise CatalogueError(f"{where} ({m['name']}): picture = {{ name = ..., image = ... }}, "
+                                     "optionally program = \"NN\" and args = [...]")
             names.add(m["name"])
             mutants.append(dict(m, chapter=ch, fails=m.get("fails", [])))
     return mutants
@@ -142,12 +157,13 @@ def check(mutants):
 
 
 def run(cmd, log, cwd=None, timeout=None, env=None):
+    """Runs `cmd` with its output in the file `log`; its exit code."""
     with open(log, "w") as out:
         return subprocess.run(cmd, stdout=out, stderr=subprocess.STDOUT, cwd=cwd, timeout=timeout,
                               env=env).returncode
 
 
-def prepare(work, jobs, chapters):
+def prepare(work):
     """The scratch tree WORK/src (this tree's files) and its build, configured."""
     src, build = work / "src", work / "build"
     project_files.sync_tree(src, project_files.read_tree(ROOT, project_files.project_files(ROOT)))
@@ -165,12 +181,13 @@ def prepare(work, jobs, chapters):
     return src, build
 
 
-def build_chapter(build, chapter, jobs, log):
+def build_chapter(build, chapter, jobs, log, also=()):
+    """Builds test-NN and chapter-NN (and the programs `also` names); whether it built."""
     # Paths relative to the scratch folder in ccache's keys, so that a new clone (CI's) finds
     # what the last one compiled.
     env = dict(os.environ, CCACHE_BASEDIR=str(build.parent))
-    return run(["cmake", "--build", str(build), "-j", str(jobs), "--target", f"test-{chapter}", f"chapter-{chapter}"],
-               log, env=env) == 0
+    targets = [f"test-{chapter}", f"chapter-{chapter}", *(f"chapter-{c}" for c in also if c != chapter)]
+    return run(["cmake", "--build", str(build), "-j", str(jobs), "--target", *targets], log, env=env) == 0
 
 
 def suite_result(build, chapter, timeout, work, only=None):
@@ -190,7 +207,7 @@ def suite_result(build, chapter, timeout, work, only=None):
     failed = {}
     for suite in json.loads(out.read_text())["testsuites"]:
         for test in suite["testsuite"]:
-            if test.get("failures") or test.get("result") not in ("COMPLETED", None):
+            if test.get("failures"):
                 failed[f"{suite['name']}.{test['name']}"] = int(test.get("points", 0))
     return failed, "exit code %d" % code
 
@@ -222,16 +239,59 @@ def named_failures(build, chapter, names, timeout, work):
     return failing
 
 
-def try_mutant(m, src, build, jobs, timeout, work, points):
+def picture_spec(m):
+    """The mutant's picture: {name, program (chapter NN), args, image}."""
+    spec = dict(m["picture"])
+    spec.setdefault("program", m["chapter"])
+    spec.setdefault("args", [])
+    return spec
+
+
+def run_program(build, spec, out):
+    """Runs chapter-NN with the picture's arguments into the folder `out`; the path of the
+    image it wrote, or None."""
+    shutil.rmtree(out, ignore_errors=True)
+    out.mkdir(parents=True)
+    cmd = [str(build / "bin" / f"chapter-{spec['program']}"), *spec["args"], "--out", str(out)]
+    try:
+        code = run(cmd, out.parent / "program.log", cwd=build, timeout=120)
+    except subprocess.TimeoutExpired:
+        return None
+    image = out / spec["image"]
+    return image if code == 0 and image.exists() else None
+
+
+def draw_picture(m, build, work, right_way):
+    """Writes out/chapter-NN/mistake_NAME.png: the chapter program's picture without the
+    mistake (left) and with it (right), 8 grey pixels apart. None, or why it could not."""
+    spec = picture_spec(m)
+    right = right_way[(spec["program"], tuple(spec["args"]), spec["image"])]
+    mistaken = run_program(build, spec, work / "pictures" / "mistaken")
+    if mistaken is None:
+        log = (work / "pictures" / "program.log").read_text(errors="replace").strip().splitlines()
+        return f"chapter-{spec['program']} with this mistake writes no {spec['image']}: {log[-1] if log else 'no output'}"
+    dest = ROOT / "out" / f"chapter-{m['chapter']}" / f"mistake_{spec['name']}.png"
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    # Each picture gets 8 grey columns on its left; the first picture's are cut off again.
+    done = subprocess.run(["convert", str(right), str(mistaken), "-background", "#404040", "-splice", "8x0",
+                           "+append", "-chop", "8x0", str(dest)], capture_output=True, text=True)
+    if done.returncode != 0:
+        return f"ImageMagick cannot put the pictures side by side: {done.stderr.strip()[:200]}"
+    return None
+
+
+def try_mutant(m, src, build, jobs, timeout, work, points, right_way):
     """(caught, line) for one mutant, the scratch tree left as it was; `points` is the
-    chapter's points table (what a crash or hang costs the tests it takes down)."""
+    chapter's points table (what a crash or hang costs the tests it takes down); draws the
+    mutant's picture when it has one."""
     path = src / m["file"]
     original = path.read_bytes()
     mutated = original.decode().replace(m["find"], m["replace"], 1)
     path.write_text(mutated)
     try:
         began = time.monotonic()
-        if not build_chapter(build, m["chapter"], jobs, work / "build.log"):
+        also = [picture_spec(m)["program"]] if "picture" in m else []
+        if not build_chapter(build, m["chapter"], jobs, work / "build.log", also):
             errors = [l for l in (work / "build.log").read_text(errors="replace").splitlines() if "error" in l][:2]
             return None, "does not compile: " + " | ".join(errors)
         built = time.monotonic()
@@ -249,29 +309,39 @@ def try_mutant(m, src, build, jobs, timeout, work, points):
         caught = lost > 0 and not missed
         if missed:
             summary += f"; but {', '.join(missed)} passed"
-        elif failed:
-            shown = sorted(failed)[:3]
-            summary += " (" + ", ".join(shown) + (", ..." if len(failed) > 3 else "") + ")"
+        if failed:
+            shown = sorted(failed)[:6]
+            summary += " (" + ", ".join(shown) + (", ..." if len(failed) > 6 else "") + ")"
+        if "picture" in m:
+            problem = draw_picture(m, build, work, right_way)
+            if problem:
+                return None, problem
+            summary += f"; drew out/chapter-{m['chapter']}/mistake_{picture_spec(m)['name']}.png"
         return caught, summary + timing
     finally:
         path.write_bytes(original)  # a new mtime: the next build compiles it back (from ccache)
 
 
 def command_run(args):
+    """mutants.py run: every mutant (or those asked for), one line each; 1 when one survives."""
     mutants = load(args.chapter)
     if args.only:
         mutants = [m for m in mutants if m["name"] in args.only]
         if not mutants:
             sys.exit(f"mutants: no mutant named {', '.join(args.only)} (mutants.py list)")
-    problems = [p for p in check(load()) if args.chapter is None and not args.only or "region" not in p]
-    if problems and not (args.chapter or args.only):
+    if args.pictures:
+        mutants = [m for m in mutants if "picture" in m]
+    everything = not (args.chapter or args.only or args.pictures)
+    problems = check(load()) if everything else []
+    if problems:
         print("\n".join("mutants: " + p for p in problems))
         return 1
+    digest = tree_digest()  # before the run: the tree the pictures are drawn from
     work = pathlib.Path(args.work).resolve()
     work.mkdir(parents=True, exist_ok=True)
-    chapters = sorted({m["chapter"] for m in mutants})
+    chapters = sorted({m["chapter"] for m in mutants} | {picture_spec(m)["program"] for m in mutants if "picture" in m})
     start = time.monotonic()
-    src, build = prepare(work, args.jobs, chapters)
+    src, build = prepare(work)
     points = {}
     for ch in chapters:
         print(f"mutants: building chapter {ch}'s suite in {build}", flush=True)
@@ -282,6 +352,16 @@ def command_run(args):
             sys.exit(f"mutants: chapter {ch}'s suite fails without a mutant ({how}: {sorted(failed or [])[:3]}); "
                      "fix that first")
         points[ch] = points_table(build, ch, work)
+    right_way = {}  # the unmutated program's picture, by (program, args, image)
+    for m in mutants:
+        if "picture" in m:
+            spec = picture_spec(m)
+            key = (spec["program"], tuple(spec["args"]), spec["image"])
+            if key not in right_way:
+                right_way[key] = run_program(build, spec, work / "pictures" / f"right-{len(right_way)}")
+                if right_way[key] is None:
+                    sys.exit(f"mutants: chapter-{spec['program']} {' '.join(spec['args'])} does not write {spec['image']} "
+                             f"without a mutant (see {work / 'program.log'})")
     print(f"mutants: {len(mutants)} mutants over chapters {', '.join(chapters)} "
           f"(set up in {time.monotonic() - start:.0f} s)", flush=True)
     counted = caught = 0
@@ -289,7 +369,7 @@ def command_run(args):
     per_chapter = {}
     begun = time.monotonic()
     for k, m in enumerate(mutants, 1):
-        result, line = try_mutant(m, src, build, args.jobs, args.timeout, work, points[m["chapter"]])
+        result, line = try_mutant(m, src, build, args.jobs, args.timeout, work, points[m["chapter"]], right_way)
         equivalent = "equivalent" in m
         if result is None:
             verdict = "BROKEN"
@@ -318,11 +398,38 @@ def command_run(args):
     if broken:
         print("mutants: catalogue entries to fix (do not compile, or marked equivalent but caught): "
               + ", ".join(broken))
+    pictures = [m for m in mutants if "picture" in m]
+    if pictures and not broken and not args.chapter and not args.only:
+        STAMP.parent.mkdir(parents=True, exist_ok=True)
+        STAMP.write_text(digest + "\n")  # every picture of this tree is drawn
     print(f"mutants: caught {caught} of {counted} ({time.monotonic() - start:.0f} s)")
     return 1 if survivors or broken else 0
 
 
+STAMP = ROOT / "out" / "mistakes.stamp"  # the tree whose pictures out/ holds
+
+
+def tree_digest():
+    """A digest of the project's files (names and bytes): the pictures' source."""
+    digest = hashlib.sha256()
+    for name in project_files.project_files(ROOT):
+        digest.update(name.encode() + b"\0" + (ROOT / name).read_bytes() + b"\0")
+    return digest.hexdigest()
+
+
+def command_pictures(args):
+    """make mistakes: the pictures of the mutants that have one, unless out/ already holds
+    those of this very tree (make mutants draws them too)."""
+    digest = tree_digest()
+    if STAMP.exists() and STAMP.read_text().strip() == digest:
+        print("mistakes: the pictures in out/chapter-NN/ are this tree's (drawn by the last make mutants)")
+        return 0
+    args.pictures, args.chapter, args.only = True, None, None
+    return command_run(args)
+
+
 def command_check(_args):
+    """mutants.py check: the catalogue applies (no build)."""
     try:
         problems = check(load())
     except CatalogueError as e:
@@ -336,6 +443,7 @@ def command_check(_args):
 
 
 def command_list(args):
+    """mutants.py list: one line a mutant."""
     for m in load(args.chapter):
         mark = " (equivalent)" if "equivalent" in m else ""
         print(f"{m['chapter']} {m['name']}{mark}: {m['says']}")
@@ -349,13 +457,16 @@ def main():
     p = sub.add_parser("list")
     p.add_argument("--chapter")
     p.set_defaults(fn=command_list)
-    p = sub.add_parser("run")
-    p.add_argument("--chapter")
-    p.add_argument("--only", nargs="+")
-    p.add_argument("--work", default=str(ROOT / "build" / "mutants"))
-    p.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
-    p.add_argument("--timeout", type=float, default=120.0)
-    p.set_defaults(fn=command_run)
+    for name, fn in (("run", command_run), ("pictures", command_pictures)):
+        p = sub.add_parser(name)
+        p.add_argument("--chapter")
+        p.add_argument("--only", nargs="+")
+        p.add_argument("--work", default=str(ROOT / "build" / "mutants"))
+        p.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
+        p.add_argument("--timeout", type=float, default=120.0)
+        p.add_argument("--pictures", action="store_true",
+                       help="only the mutants that have a picture (make mistakes): each is still checked as caught")
+        p.set_defaults(fn=fn)
     args = parser.parse_args()
     try:
         return args.fn(args)

@@ -92,11 +92,19 @@ TEST(ClassicMistakes, ClippedCornerNotSnappedOntoThePlane) {
     const motor::Projection projection = motor::perspective_fov(60.0f, 1.0f, 0.1f, 100.0f);
     const glm::mat4 m = motor::projection_matrix(projection);
     int cut_corners = 0;
-    for (const float extent : {3.0f, 1e6f}) {
-        std::uniform_real_distribution<float> xy(-extent, extent), z(-120.0f * extent / 3.0f, 2.0f);
+    // Ordinary triangles, and ground-plane-sized ones: a corner by the eye (behind the near
+    // plane or just in front of it), the other two up to a million units away.
+    std::uniform_real_distribution<float> xy(-3.0f, 3.0f), z(-120.0f, 2.0f), near_z(-0.5f, 1.0f);
+    std::uniform_real_distribution<float> far_xy(-1e6f, 1e6f), far_z(-1e6f, -1e3f);
+    for (const bool huge : {false, true}) {
         for (int n = 0; n < 2000; ++n) {
             std::array<glm::vec4, 3> clip;
-            for (glm::vec4& c : clip) c = m * glm::vec4(xy(random), xy(random), z(random), 1.0f);
+            for (int k = 0; k < 3; ++k) {
+                const glm::vec3 c = !huge ? glm::vec3(xy(random), xy(random), z(random))
+                                  : k == 0 ? glm::vec3(xy(random), xy(random), near_z(random))
+                                           : glm::vec3(far_xy(random), far_xy(random), far_z(random));
+                clip[k] = m * glm::vec4(c, 1.0f);
+            }
             const motor::ClippedPolygon polygon = motor::clip_triangle(clip, projection);
             for (int k = 0; k < polygon.count; ++k) {
                 const motor::ClipVertex& v = polygon.corners[k];
@@ -105,7 +113,7 @@ TEST(ClassicMistakes, ClippedCornerNotSnappedOntoThePlane) {
                 if (original) continue;
                 ++cut_corners;
                 ASSERT_TRUE(v.clip.z == -v.clip.w || v.clip.z == v.clip.w)
-                    << "triangle " << n << " of extent " << extent << ", corner " << k << " (made by a cut, weights "
+                    << (huge ? "huge " : "") << "triangle " << n << ", corner " << k << " (made by a cut, weights "
                     << v.bary.x << ", " << v.bary.y << ", " << v.bary.z << "): z = " << v.clip.z << ", w = " << v.clip.w
                     << ", so z + w = " << v.clip.z + v.clip.w << " and z - w = " << v.clip.z - v.clip.w
                     << "; a cut corner must be put exactly on its plane (z = -w on the near plane, z = w on the far one)";

@@ -62,8 +62,8 @@ class AnswerSearch(unittest.TestCase):
         self.assertEqual(answer_search.answers_in(starter_with(extra), REFERENCE, "04"), [])
 
     def test_the_starter_leaves_out_the_renderers_that_hold_answers(self):
-        for name in ("common/fast/src/fast_render.cpp", "common/measure/src/reference.cpp", "tools/mistakes.cpp",
-                     "tests/fast/fast_helpers.hpp"):
+        for name in ("common/fast/src/fast_render.cpp", "common/measure/src/reference.cpp", "tools/mutants.py",
+                     "tests/mutants/chapter-04.toml", "tests/fast/fast_helpers.hpp"):
             self.assertTrue(make_starter.left_out(name), name)
         for name in ("common/measure/src/metrics.cpp", "common/course/src/shading.cpp", "tools/grade.py",
                      "tests/06_phong_gouraud/render_test.cpp", "common/fastidious.cpp"):
