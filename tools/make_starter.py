@@ -242,6 +242,7 @@ def cmd_check(args):
             [sys.executable, str(ROOT / "tools" / "grade.py"), "--build", str(reference_build), "--submission",
              str(tree), "--work", str(scratch), "--keep", "--jobs", str(jobs)], all_chapters, out / f"strip-{chapter}")
         binary = built_in.get(chapter, scratch / "build") / "bin" / f"chapter-{chapter}"
+        (work / "program-out").mkdir(exist_ok=True)  # --out takes a .png name or a folder that exists
         program = subprocess.run([str(binary), "--out", str(work / "program-out")],
                                  capture_output=True, text=True, timeout=300) if binary.exists() else None
         err = program.stderr.strip().splitlines() if program else [f"{binary} was not built"]
