@@ -23,9 +23,9 @@ The catalogue is tests/mutants/chapter-NN.toml, one [[mutant]] table a mistake:
 `run` copies the project into a scratch tree (WORK/src, only what changed since the last
 run, so that its build WORK/build stays incremental), checks that every chapter's suite
 passes there, then for each mutant: writes the mutated file, builds test-NN and chapter-NN,
-runs test-NN, and writes the file back. A mutant is caught when the suite loses points in
-make grade's terms (a test worth points fails, crashes or hangs) and every test it names
-fails. One line a mutant, then `mutants: caught X of Y`. Exits 1 when a mutant survives, a
+runs the tests it names (and, unless they all fail, the whole of test-NN, to say what did),
+and writes the file back. A mutant is caught when every test it names fails and the suite
+loses points by it in make grade's terms (a test worth points fails, crashes or hangs). One line a mutant, then `mutants: caught X of Y`. Exits 1 when a mutant survives, a
 named test passes, or the catalogue does not apply.
 
 A mutant with a picture is what the student would see: its chapter program (or `program`),
@@ -233,7 +233,7 @@ def named_failures(build, chapter, names, timeout, work):
     """Which of `names` fail (or crash, or hang) when each runs in a process of its own."""
     failing = set()
     for name in names:
-        failed, _ = suite_result(build, chapter, timeout, work, only=[name, f"*/{name}/*", f"{name}/*"])
+        failed, _ = suite_result(build, chapter, timeout, work, only=named_filter([name]))
         if failed is None or failed:
             failing.add(name)
     return failing
@@ -280,6 +280,38 @@ def draw_picture(m, build, work, right_way):
     return None
 
 
+def named_filter(names):
+    """A gtest filter for the catalogue's 'Suite.Test' names, parameterised ones included."""
+    return [p for n in names for p in (n, f"*/{n}/*", f"{n}/*")]
+
+
+def verdict(m, build, timeout, work, points):
+    """(caught, what happened) for a built mutant. Its named tests run first, on their own:
+    when they all fail, that is the verdict (a second or two, where the whole suite takes
+    several). Otherwise, and for a mutant marked equivalent, the whole suite runs, and the
+    line names what failed."""
+    if m["fails"]:
+        failed, how = suite_result(build, m["chapter"], timeout, work, only=named_filter(m["fails"]))
+        fails = (named_failures(build, m["chapter"], m["fails"], timeout, work) if failed is None
+                 else {n for n in m["fails"] if any(is_test(t, n) for t in failed)})
+        lost = sum(points.get(n, 0) for n in fails)
+        if len(fails) == len(m["fails"]) and lost > 0:
+            crash = "" if failed is not None else f" (the suite {how})"
+            return True, f"{', '.join(m['fails'])} fail{crash}, -{lost} points"
+    failed, how = suite_result(build, m["chapter"], timeout, work)
+    if failed is None:  # a crash or a hang: the suite loses points, but not by the named tests
+        return not m["fails"], f"the suite {how}" + (f", but {', '.join(m['fails'])} pass on their own" if m["fails"] else "")
+    lost = sum(failed.values())
+    missed = [n for n in m["fails"] if not any(is_test(t, n) for t in failed)]
+    summary = f"{len(failed)} tests fail, -{lost} points"
+    if missed:
+        summary += f"; but {', '.join(missed)} passed"
+    if failed:
+        shown = sorted(failed)[:6]
+        summary += " (" + ", ".join(shown) + (", ..." if len(failed) > 6 else "") + ")"
+    return lost > 0 and not missed, summary
+
+
 def try_mutant(m, src, build, jobs, timeout, work, points, right_way):
     """(caught, line) for one mutant, the scratch tree left as it was; `points` is the
     chapter's points table (what a crash or hang costs the tests it takes down); draws the
@@ -295,23 +327,8 @@ def try_mutant(m, src, build, jobs, timeout, work, points, right_way):
             errors = [l for l in (work / "build.log").read_text(errors="replace").splitlines() if "error" in l][:2]
             return None, "does not compile: " + " | ".join(errors)
         built = time.monotonic()
-        failed, how = suite_result(build, m["chapter"], timeout, work)
+        caught, summary = verdict(m, build, timeout, work, points)
         timing = f" [build {built - began:.0f} s, suite {time.monotonic() - built:.0f} s]"
-        if failed is None:
-            fails = named_failures(build, m["chapter"], m["fails"], timeout, work)
-            lost = sum(points.get(n, 0) for n in fails)
-            summary = f"the suite {how}; the named tests alone fail, -{lost} points"
-        else:
-            lost = sum(failed.values())
-            fails = {n for n in m["fails"] if any(is_test(t, n) for t in failed)}
-            summary = f"{len(failed)} tests fail, -{lost} points"
-        missed = [n for n in m["fails"] if n not in fails]
-        caught = lost > 0 and not missed
-        if missed:
-            summary += f"; but {', '.join(missed)} passed"
-        if failed:
-            shown = sorted(failed)[:6]
-            summary += " (" + ", ".join(shown) + (", ..." if len(failed) > 6 else "") + ")"
         if "picture" in m:
             problem = draw_picture(m, build, work, right_way)
             if problem:
