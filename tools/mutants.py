@@ -163,10 +163,18 @@ def run(cmd, log, cwd=None, timeout=None, env=None):
                               env=env).returncode
 
 
+# Left out of the scratch tree, as a starter copy leaves it out: the fast renderer, whose
+# big source every mutant in a course header would recompile. The chapters' suites test the
+# course, and grade a student's copy without it too.
+SCRATCH_LEAVES_OUT = ("common/fast/",)
+
+
 def prepare(work):
-    """The scratch tree WORK/src (this tree's files) and its build, configured."""
+    """The scratch tree WORK/src (this tree's files but SCRATCH_LEAVES_OUT) and its build,
+    configured."""
     src, build = work / "src", work / "build"
-    project_files.sync_tree(src, project_files.read_tree(ROOT, project_files.project_files(ROOT)))
+    names = [n for n in project_files.project_files(ROOT) if not n.startswith(SCRATCH_LEAVES_OUT)]
+    project_files.sync_tree(src, project_files.read_tree(ROOT, names))
     if not (build / "CMakeCache.txt").exists():
         build.mkdir(parents=True, exist_ok=True)
         # Release as make grade builds it, but -O1: a mutant in a header recompiles a score
