@@ -22,6 +22,7 @@
 #include "motor/image.hpp"
 #include "motor/obj.hpp"
 #include "motor/scene.hpp"
+#include "error_of.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -29,17 +30,7 @@ using motor::test::run_program;
 
 namespace {
 
-/// Runs `f`, which must throw motor::Error; returns its message.
-template <class F>
-std::string error_of(F&& f) {
-    try {
-        f();
-    } catch (const motor::Error& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "accepted";
-    return "";
-}
+using hostile::error_of;
 
 int count_lines(const std::string& text) {
     return static_cast<int>(std::count(text.begin(), text.end(), '\n'));

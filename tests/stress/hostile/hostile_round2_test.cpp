@@ -26,6 +26,7 @@
 #include "motor/output.hpp"
 #include "motor/scene.hpp"
 #include "motor/texture.hpp"
+#include "error_of.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -33,16 +34,7 @@ using motor::test::run_program;
 
 namespace {
 
-template <class F>
-std::string error_of(F&& f) {
-    try {
-        f();
-    } catch (const motor::Error& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "accepted";
-    return "";
-}
+using hostile::error_of;
 
 void write_file(const fs::path& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
 
