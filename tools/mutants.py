@@ -15,7 +15,7 @@ The catalogue is tests/mutants/chapter-NN.toml, one [[mutant]] table a mistake:
     file = "common/course/src/raster.cpp"
     find = '''if (b.y < a.y) std::swap(a, b);'''    # exactly once in the file, inside a
     replace = '''if (b.y > a.y) std::swap(a, b);'''  #   solution region of chapter NN
-    fails = ["EdgeBuffer.WalksFromTheTopVertex"]  # tests that must fail (at least one)
+    fails = ["EdgeBuffer.KnownTriangleMatchesHandComputedRows"]  # must fail (at least one)
     # equivalent = "why no output the course observes changes"  (then it does not count)
     # picture = { name = "walk_from_the_bottom", image = "bunny_flat.png" }  (optional;
     #   also program = "NN", the chapter program that draws it, and args = [...])
@@ -25,8 +25,9 @@ run, so that its build WORK/build stays incremental), checks that every chapter'
 passes there, then for each mutant: writes the mutated file, builds test-NN and chapter-NN,
 runs the tests it names (and, unless they all fail, the whole of test-NN, to say what did),
 and writes the file back. A mutant is caught when every test it names fails and the suite
-loses points by it in make grade's terms (a test worth points fails, crashes or hangs). One line a mutant, then `mutants: caught X of Y`. Exits 1 when a mutant survives, a
-named test passes, or the catalogue does not apply.
+loses points by it in make grade's terms (a test worth points fails, crashes or hangs). One
+line a mutant, then `mutants: caught X of Y`. Exits 1 when a mutant survives, a named test
+passes, a mutant does not compile, or the catalogue does not apply.
 
 A mutant with a picture is what the student would see: its chapter program (or `program`),
 built with the mistake, is run with `args` and `--out`, and out/chapter-NN/mistake_NAME.png
