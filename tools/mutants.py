@@ -99,8 +99,8 @@ def region_lines(name, text):
 
 
 def locate(m, text):
-    """The 0-based line range of the mutant's `find` in `text`; raises when it is not there
-    once, or not inside a region of its chapter."""
+    """The first body line (0-based) of the region that holds the mutant's `find` in `text`;
+    raises when the find is not there once, or not inside a region of its chapter."""
     at = text.find(m["find"])
     if at < 0:
         raise CatalogueError(f"{m['name']}: {m['file']} does not contain its find text")
@@ -112,7 +112,7 @@ def locate(m, text):
     last = first + m["find"].count("\n")
     for ch, b, e in region_lines(m["file"], text):
         if ch == m["chapter"] and b <= first and last <= e:
-            return first, last
+            return b
     raise CatalogueError(f"{m['name']}: {m['file']}:{first + 1} is not inside a chapter-{m['chapter']} solution region")
 
 
@@ -133,16 +133,12 @@ def check(mutants):
     tests = {}
     for m in mutants:
         try:
-            text = (ROOT / m["file"]).read_text()
-            first, last = locate(m, text)
-            for ch, b, e in region_lines(m["file"], text):
-                if b <= first and last <= e:
-                    covered.add((m["file"], b))
+            covered.add((m["file"], locate(m, (ROOT / m["file"]).read_text())))
         except (CatalogueError, OSError) as e:
             problems.append(str(e))
         known = tests.setdefault(m["chapter"], declared_tests(m["chapter"]))
         for t in m["fails"]:
-            if t.split("/")[0] not in known and not any(k.endswith("." + t.split(".")[-1]) for k in known if "/" in t):
+            if t not in known:
                 problems.append(f"{m['name']}: no test {t} in tests/{m['chapter']}_*/")
     for name in project_files.project_files(ROOT):
         if not solution_regions.is_marked(name):
@@ -357,8 +353,7 @@ def command_run(args):
             sys.exit(f"mutants: no mutant named {', '.join(args.only)} (mutants.py list)")
     if args.pictures:
         mutants = [m for m in mutants if "picture" in m]
-    everything = not (args.chapter or args.only or args.pictures)
-    problems = check(load()) if everything else []
+    problems = check(load())  # a misspelt test name would otherwise read as a survivor
     if problems:
         print("\n".join("mutants: " + p for p in problems))
         return 1
