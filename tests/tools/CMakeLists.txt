@@ -33,6 +33,10 @@ if(MOTOR_PYTHON3)
     add_test(NAME tools.mutants_catalogue COMMAND ${MOTOR_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/mutants.py check)
     set_tests_properties(tools.mutants_catalogue PROPERTIES LABELS tools TIMEOUT 60)
   endif()
+  # Every graded assertion streams a message in the course's words (tools/check_messages.py;
+  # no build, under a second; the chapters not yet done are listed in it, not failed).
+  add_test(NAME tools.assertion_messages COMMAND ${MOTOR_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/check_messages.py)
+  set_tests_properties(tools.assertion_messages PROPERTIES LABELS tools TIMEOUT 60)
   # What the grade summary makes of a failure (explanation first, one images folder, every
   # stub named), on the failing cases of support-print-test and on made-up outputs.
   add_test(NAME tools.grade_summary
