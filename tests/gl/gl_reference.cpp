@@ -2,8 +2,13 @@
 // implementation, Mesa's llvmpipe, through EGL without a window, so Motor's images can be held
 // against a conformant rasterizer.
 //
-//   gl-reference [--mesh FILE] [--size WxH] [--out FILE.png] [--frames N] [--threads N]
-//                [--fill-rule top-left|bottom-left] [--assets DIR]
+//   gl-reference [--mesh FILE] [--size WxH] [--out FILE.png] [--frames N] [--min-ms MS]
+//                [--threads N] [--cull on|off] [--fill-rule top-left|bottom-left] [--assets DIR]
+//
+// --frames N times N frames after a warm-up (at least N, and until --min-ms have passed) and
+// prints `frames=N median_ms=... min_ms=... max_ms=...`: the line the scene benchmark
+// (tests/bench/scene_bench.cpp) reads when it times llvmpipe as Motor's peer. --cull on
+// drops back faces (GL_CULL_FACE), as Motor's fast renderer does for closed meshes.
 //
 // Only the OBJ reader and the PNG writer come from libmotor: the scene set-up (normalisation,
 // vertex normals, matrices, lights) is written here again, in double precision where it is
@@ -329,13 +334,21 @@ GLuint make_framebuffer(int width, int height) {
 }
 
 /// The fixed-function state of the benchmark scene (tests/gl/README.md lists it).
-void set_state(int width, int height) {
+void set_state(int width, int height, FillRule rule, bool cull) {
     glViewport(0, 0, width, height);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glDepthRange(0.0, 1.0);
-    glDisable(GL_CULL_FACE);
+    // Drawing upside down (FillRule::top_left) mirrors the picture, so the mesh's
+    // counter-clockwise front faces arrive clockwise.
+    if (cull) {
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        glFrontFace(rule == FillRule::top_left ? GL_CW : GL_CCW);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
     glDisable(GL_BLEND);
     glDisable(GL_DITHER);       // on by default; would be allowed to perturb the 8-bit values
     glDisable(GL_MULTISAMPLE);  // no effect on a single-sampled target; said for the reader
@@ -408,7 +421,9 @@ int main(int argc, char** argv) {
         const auto [width, height] = args.size("size", {400, 400});
         const std::string out = args.text("out", "out/gl-reference/gl_reference.png");
         const int frames = args.integer("frames", 0, 0, 100000);
+        const int min_ms = args.integer("min-ms", 0, 0, 600000);
         const int threads = args.integer("threads", 0, 0, 64);
+        const bool cull = args.on_off("cull", false);
         const FillRule rule = args.choice("fill-rule", "top-left", {"top-left", "bottom-left"}) ==
                                       "top-left"
                                   ? FillRule::top_left
@@ -438,7 +453,7 @@ int main(int argc, char** argv) {
         if (renderer.find("llvmpipe") == std::string::npos)
             throw motor::Error("", "GL_RENDERER is '" + renderer + "', not Mesa's llvmpipe");
         make_framebuffer(width, height);
-        set_state(width, height);
+        set_state(width, height, rule, cull);
         set_uniforms(link_program(), width, height, rule);
         upload(mesh);
         motor::report_stage("EGL + GL set-up", clock.ms(), "GL 3.3 core, FBO RGBA8 + DEPTH32F");
@@ -458,15 +473,17 @@ int main(int argc, char** argv) {
             for (int i = 0; i < 3; ++i) draw_frame(mesh);  // warm-up: caches, thread pool
             std::vector<double> samples;
             samples.reserve(std::size_t(frames));
-            for (int i = 0; i < frames; ++i) {
+            const motor::Stopwatch total;
+            while (static_cast<int>(samples.size()) < frames ||
+                   (total.ms() < min_ms && samples.size() < 100000)) {
                 clock.restart();
                 draw_frame(mesh);
                 samples.push_back(clock.ms());
             }
             check_gl("timed frames");
             const motor::Timing t = motor::summarize(samples);
-            std::printf("frames=%d median_ms=%.3f min_ms=%.3f max_ms=%.3f\n", frames, t.median_ms,
-                        t.min_ms, t.max_ms);
+            std::printf("frames=%zu median_ms=%.3f min_ms=%.3f max_ms=%.3f\n", samples.size(),
+                        t.median_ms, t.min_ms, t.max_ms);
         }
     });
 }
