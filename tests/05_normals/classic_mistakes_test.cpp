@@ -41,7 +41,9 @@ motor::Mesh two_unequal_faces() {
 TEST(ClassicMistakes, FaceNormalNotNormalised) {
     motor::test::points(6);
     const std::array<glm::vec3, 3> p{glm::vec3(0, 0, 0), glm::vec3(6, 0, 0), glm::vec3(0, 4, 0)};
-    EXPECT_TRUE(unit_along(motor::face_normal(p), {0, 0, 1}));
+    EXPECT_TRUE(unit_along(motor::face_normal(p), {0, 0, 1}))
+        << "the triangle (0,0,0), (6,0,0), (0,4,0): its cross product is (0, 0, 24), twice its area; the face "
+           "normal divides it by its length";
     // The same triangle 100 times larger has the same normal: the unnormalised cross product
     // would be (0, 0, 240000) instead of (0, 0, 24).
     const std::array<glm::vec3, 3> big{100.0f * p[0], 100.0f * p[1], 100.0f * p[2]};
@@ -54,9 +56,11 @@ TEST(ClassicMistakes, VertexNormalNotNormalised) {
     motor::test::points(6);
     const motor::Mesh m = two_unequal_faces();
     const std::vector<glm::vec3> n = motor::vertex_normals(m, motor::NormalWeighting::area);
-    ASSERT_EQ(n.size(), m.positions.size());
+    ASSERT_EQ(n.size(), m.positions.size()) << "vertex_normals() gives one normal per position: expected "
+                                            << m.positions.size() << ", seen " << n.size();
     // By hand: area weighting sums the cross products, (0, 0, 16) + (1, 0, 0).
-    EXPECT_TRUE(unit_along(n[0], {1, 0, 16}));
+    EXPECT_TRUE(unit_along(n[0], {1, 0, 16}))
+        << "vertex 0, area weighting: the cross products (0, 0, 16) + (1, 0, 0), normalised";
     for (std::size_t v = 0; v < n.size(); ++v)
         EXPECT_NEAR(glm::length(n[v]), 1.0f, 1e-6f)
             << "vertex " << v << ": the normal (" << n[v].x << ", " << n[v].y << ", " << n[v].z
@@ -73,7 +77,9 @@ TEST(ClassicMistakes, VertexNormalNotNormalised) {
 TEST(ClassicMistakes, CrossProductOperandsSwapped) {
     motor::test::points(5);
     const std::array<glm::vec3, 3> p{glm::vec3(1, 1, 2), glm::vec3(3, 1, 2), glm::vec3(1, 2, 2)};
-    EXPECT_TRUE(unit_along(motor::face_normal(p), {0, 0, 1}));
+    EXPECT_TRUE(unit_along(motor::face_normal(p), {0, 0, 1}))
+        << "corners (1,1,2), (3,1,2), (1,2,2) run counter-clockwise seen from +z: (p1 - p0) x (p2 - p0) is +z; "
+           "-z means the operands are swapped";
     // The same corners in the other order run clockwise seen from +z: the normal is -z.
     EXPECT_TRUE(unit_along(motor::face_normal({p[0], p[2], p[1]}), {0, 0, -1})) << "corners 0, 2, 1";
 }
@@ -84,7 +90,8 @@ TEST(ClassicMistakes, FaceNormalsNormalisedBeforeTheAreaSum) {
     motor::test::points(5);
     const motor::Mesh m = two_unequal_faces();
     const glm::vec3 n = motor::vertex_normals(m, motor::NormalWeighting::area)[0];
-    EXPECT_TRUE(unit_along(n, {1, 0, 16}));
+    EXPECT_TRUE(unit_along(n, {1, 0, 16}))
+        << "vertex 0, area weighting: the sum of the un-normalised cross products (0, 0, 16) + (1, 0, 0)";
     // The mistake gives (0, 0, 1) + (1, 0, 0), the 45° bisector; the area sum is 3.6° from +z.
     const double from_bisector = motor::angle_between(n, glm::vec3(1, 0, 1)) * 180.0 / 3.14159265358979;
     EXPECT_GT(from_bisector, 40.0) << "the vertex normal is " << from_bisector

@@ -116,32 +116,45 @@ Mesh reversed(Mesh m) {
 TEST(FaceNormal, RightHandedUnitAndExact) {
     test::points(4);
     // Counter-clockwise seen from +z: the normal is +z, whatever the triangle's size.
-    EXPECT_EQ(face_normal({glm::vec3(0, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)}), glm::vec3(0, 0, 1));
-    EXPECT_EQ(face_normal({glm::vec3(0, 0, 0), glm::vec3(0, 1, 0), glm::vec3(1, 0, 0)}), glm::vec3(0, 0, -1));
+    EXPECT_EQ(face_normal({glm::vec3(0, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)}), glm::vec3(0, 0, 1))
+        << "corners (0,0,0), (1,0,0), (0,1,0) run counter-clockwise seen from +z: the unit normal is exactly "
+           "(0, 0, 1) = (p1 - p0) x (p2 - p0), normalised";
+    EXPECT_EQ(face_normal({glm::vec3(0, 0, 0), glm::vec3(0, 1, 0), glm::vec3(1, 0, 0)}), glm::vec3(0, 0, -1))
+        << "corners (0,0,0), (0,1,0), (1,0,0) run clockwise seen from +z: the normal is exactly (0, 0, -1)";
     EXPECT_EQ(face_normal({glm::vec3(0, 0, 0), glm::vec3(1e-20f, 0, 0), glm::vec3(0, 1e-20f, 0)}),
-              glm::vec3(0, 0, 1));  // its float cross product would underflow to zero
+              glm::vec3(0, 0, 1))
+        << "a triangle with legs 1e-20: its float cross product (0, 0, 1e-40) underflows to zero; "
+           "compute the cross product in double (or scale the edges first)";
     EXPECT_EQ(face_normal({glm::vec3(0, 0, 0), glm::vec3(1e30f, 0, 0), glm::vec3(0, 1e30f, 0)}),
-              glm::vec3(0, 0, 1));  // ... and this one overflow to infinity
+              glm::vec3(0, 0, 1))
+        << "a triangle with legs 1e30: its float cross product (0, 0, 1e60) overflows to infinity; "
+           "compute the cross product in double";
     // A tilted triangle: (1,0,0), (0,1,0), (0,0,1) has normal (1,1,1)/√3.
     const glm::vec3 n = face_normal({glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)});
     const float s = 1.0f / std::sqrt(3.0f);
-    EXPECT_NEAR(n.x, s, 1e-7f);
-    EXPECT_NEAR(n.y, s, 1e-7f);
-    EXPECT_NEAR(n.z, s, 1e-7f);
+    EXPECT_NEAR(n.x, s, 1e-7f) << "the triangle (1,0,0), (0,1,0), (0,0,1) has normal (1,1,1)/√3 = "
+                               << "(0.5774, 0.5774, 0.5774); seen " << n;
+    EXPECT_NEAR(n.y, s, 1e-7f) << "the triangle (1,0,0), (0,1,0), (0,0,1): y of (1,1,1)/√3; seen " << n;
+    EXPECT_NEAR(n.z, s, 1e-7f) << "the triangle (1,0,0), (0,1,0), (0,0,1): z of (1,1,1)/√3; seen " << n;
 }
 
 TEST(FaceNormal, CubeFacesAreAxisAlignedAndOutward) {
     test::points(5);
     const Mesh cube = fan_cube();
     const std::vector<glm::vec3> n = face_normals(cube);
-    ASSERT_EQ(n.size(), 12u);
+    ASSERT_EQ(n.size(), 12u) << "face_normals() gives one normal per triangle: the cube has 12 triangles, "
+                             << "seen " << n.size() << " normals";
     for (std::size_t t = 0; t < n.size(); ++t) {
         // Exactly the axis of the square the triangle came from (its cross product has two
         // zero components, and the third is ±1 after normalising).
-        EXPECT_EQ(n[t], cube_square_normal[t / 2]) << "triangle " << t;
+        EXPECT_EQ(n[t], cube_square_normal[t / 2])
+            << "triangle " << t << " of the cube: its normal is the axis of its square, " << cube_square_normal[t / 2]
+            << ", seen " << n[t];
         // Outward: pointing away from the centre, towards the triangle's centroid.
         const auto p = triangle_positions(cube, cube.triangles[t]);
-        EXPECT_GT(glm::dot(n[t], p[0] + p[1] + p[2]), 0.0f);
+        EXPECT_GT(glm::dot(n[t], p[0] + p[1] + p[2]), 0.0f)
+            << "triangle " << t << ": the normal " << n[t] << " points into the cube (towards its centre); "
+            << "counter-clockwise corners seen from outside give an outward normal: is it (p1 - p0) x (p2 - p0)?";
     }
 }
 
@@ -156,9 +169,14 @@ TEST(VertexNormals, CubeCornersAngleWeightedAreTheDiagonals) {
         const std::vector<glm::vec3> n = vertex_normals(cube, NormalWeighting::angle);
         for (int v = 0; v < 8; ++v) {
             const glm::vec3 expected = glm::normalize(glm::sign(cube.positions[v]));
-            EXPECT_NEAR(n[v].x, expected.x, 1e-6f) << "corner " << v;
-            EXPECT_NEAR(n[v].y, expected.y, 1e-6f) << "corner " << v;
-            EXPECT_NEAR(n[v].z, expected.z, 1e-6f) << "corner " << v;
+            const char* cut = cube.positions.size() == 8 ? "cut as fans" : "cut around square centres";
+            EXPECT_NEAR(n[v].x, expected.x, 1e-6f)
+                << "corner " << v << " (" << cut << "): angle weighting gives each of the three squares the "
+                << "weight π/2, so the normal is the diagonal " << expected << "; seen " << n[v];
+            EXPECT_NEAR(n[v].y, expected.y, 1e-6f) << "corner " << v << " (" << cut << "): expected the diagonal "
+                                                   << expected << ", seen " << n[v];
+            EXPECT_NEAR(n[v].z, expected.z, 1e-6f) << "corner " << v << " (" << cut << "): expected the diagonal "
+                                                   << expected << ", seen " << n[v];
         }
     }
 }
@@ -171,8 +189,14 @@ TEST(VertexNormals, CubeCornersAreaWeightedDependOnTheTriangulation) {
         const Mesh cube = star_cube();
         const std::vector<glm::vec3> n = vertex_normals(cube, NormalWeighting::area);
         for (int v = 0; v < 8; ++v)
-            EXPECT_LT(angle_between(n[v], glm::sign(cube.positions[v])), 1e-6) << "corner " << v;
-        for (int f = 0; f < 6; ++f) EXPECT_EQ(n[8 + f], cube_square_normal[f]) << "square centre " << f;
+            EXPECT_LT(angle_between(n[v], glm::sign(cube.positions[v])), 1e-6)
+                << "cube cut around square centres, corner " << v << ": each square gives it one triangle of "
+                << "area ¼, so the area-weighted normal is the diagonal " << glm::sign(cube.positions[v])
+                << "/√3; seen " << n[v] << ", " << angle_between(n[v], glm::sign(cube.positions[v])) << " rad away";
+        for (int f = 0; f < 6; ++f)
+            EXPECT_EQ(n[8 + f], cube_square_normal[f])
+                << "the centre vertex of square " << f << " touches four triangles of that square alone: its "
+                << "normal is the square's " << cube_square_normal[f] << ", seen " << n[8 + f];
     }
     // Cut as fans, a square gives its corners a and c both halves (weight 2·½) and b and d
     // one half (weight ½): the corner's sum is Σ k_f·n_f with k_f = 2 or 1.
@@ -183,14 +207,23 @@ TEST(VertexNormals, CubeCornersAreaWeightedDependOnTheTriangulation) {
         for (int f = 0; f < 6; ++f)
             for (int k = 0; k < 4; ++k)
                 if (cube_squares[f][k] == v) sum += (k % 2 == 0 ? 2.0f : 1.0f) * cube_square_normal[f];
-        EXPECT_LT(angle_between(n[v], sum), 1e-6) << "corner " << v;
+        EXPECT_LT(angle_between(n[v], sum), 1e-6)
+            << "cube cut as fans, corner " << v << ": the area-weighted sum is " << sum << " (a square gives "
+            << "its corners a and c both halves, b and d one), so the normal is along it; seen " << n[v] << ", "
+            << angle_between(n[v], sum) << " rad away (the diagonal would be angle weighting)";
     }
     // By hand, corner 6 = (½,½,½): it is d of square px, b of py and c of pz, so the sum is
     // (1, 1, 2) and the normal (1,1,2)/√6, 19.47° (acos(4/√18)) away from the diagonal.
-    EXPECT_NEAR(n[6].x, 1.0 / std::sqrt(6.0), 1e-6);
-    EXPECT_NEAR(n[6].y, 1.0 / std::sqrt(6.0), 1e-6);
-    EXPECT_NEAR(n[6].z, 2.0 / std::sqrt(6.0), 1e-6);
-    EXPECT_NEAR(angle_between(n[6], glm::vec3(1, 1, 1)), std::acos(4.0 / std::sqrt(18.0)), 1e-6);
+    EXPECT_NEAR(n[6].x, 1.0 / std::sqrt(6.0), 1e-6)
+        << "fan cube, corner 6 = (½,½,½): the area-weighted sum is (1, 1, 2), the normal (1,1,2)/√6 = "
+           "(0.4082, 0.4082, 0.8165); seen " << n[6];
+    EXPECT_NEAR(n[6].y, 1.0 / std::sqrt(6.0), 1e-6) << "fan cube, corner 6: expected (0.4082, 0.4082, 0.8165), seen "
+                                                    << n[6];
+    EXPECT_NEAR(n[6].z, 2.0 / std::sqrt(6.0), 1e-6) << "fan cube, corner 6: expected (0.4082, 0.4082, 0.8165), seen "
+                                                    << n[6];
+    EXPECT_NEAR(angle_between(n[6], glm::vec3(1, 1, 1)), std::acos(4.0 / std::sqrt(18.0)), 1e-6)
+        << "fan cube, corner 6: (1,1,2)/√6 is acos(4/√18) = 0.3398 rad (19.47°) from the diagonal; seen "
+        << angle_between(n[6], glm::vec3(1, 1, 1)) << " rad";
 }
 
 TEST(VertexNormals, FanOfUnequalTrianglesWeighsAsTheMathSays) {
@@ -204,15 +237,36 @@ TEST(VertexNormals, FanOfUnequalTrianglesWeighsAsTheMathSays) {
     Mesh m;
     m.positions = {{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {1, 0, 1}};
     m.triangles = {tri(0, 1, 2), tri(0, 1, 3)};
-    ASSERT_EQ(face_normal(triangle_positions(m, m.triangles[1])), glm::vec3(0, -1, 0));
+    ASSERT_EQ(face_normal(triangle_positions(m, m.triangles[1])), glm::vec3(0, -1, 0))
+        << "this test needs face_normal(), which is broken: triangle (0,0,0), (4,0,0), (1,0,1) should have the "
+           "normal (0, -1, 0); see the FaceNormal tests";
+    const double apex_a = corner_angle(triangle_positions(m, m.triangles[0]), 0);
+    const double apex_b = corner_angle(triangle_positions(m, m.triangles[1]), 0);
+    EXPECT_NEAR(apex_a, std::numbers::pi / 2, 1e-6)
+        << "corner_angle() of triangle A at the apex: its legs run along +x and +y, a right angle π/2 = 1.5708 rad; "
+        << "seen " << apex_a << " rad (the angle between the two edges leaving corner k, from acos of their "
+        << "normalised dot product)";
+    EXPECT_NEAR(apex_b, std::numbers::pi / 4, 1e-6)
+        << "corner_angle() of triangle B at the apex: edges (4,0,0) and (1,0,1), π/4 = 0.7854 rad; seen " << apex_b
+        << " rad";
     const glm::vec3 area = vertex_normals(m, NormalWeighting::area)[0];
     const glm::vec3 angle = vertex_normals(m, NormalWeighting::angle)[0];
-    EXPECT_LT(angle_between(area, glm::vec3(0, -1, 4)), 1e-6);
-    EXPECT_LT(angle_between(angle, glm::vec3(0, -1, 2)), 1e-6);
-    EXPECT_NEAR(glm::length(area), 1.0f, 1e-6f);
-    EXPECT_NEAR(glm::length(angle), 1.0f, 1e-6f);
-    EXPECT_NEAR(corner_angle(triangle_positions(m, m.triangles[0]), 0), std::numbers::pi / 2, 1e-6);
-    EXPECT_NEAR(corner_angle(triangle_positions(m, m.triangles[1]), 0), std::numbers::pi / 4, 1e-6);
+    EXPECT_LT(angle_between(area, glm::vec3(0, -1, 4)), 1e-6)
+        << "area weighting at the apex: 2·8·(0,0,1) + 2·2·(0,-1,0) points along (0, -1, 4); seen " << area << ", "
+        << angle_between(area, glm::vec3(0, -1, 4)) << " rad away"
+        << (angle_between(area, glm::vec3(0, -1, 2)) < 1e-4 ? " (it is the angle-weighted normal: the weights "
+                                                              "are swapped?)" : "");
+    EXPECT_LT(angle_between(angle, glm::vec3(0, -1, 2)), 1e-6)
+        << "angle weighting at the apex: (π/2)·(0,0,1) + (π/4)·(0,-1,0) points along (0, -1, 2); seen " << angle
+        << ", " << angle_between(angle, glm::vec3(0, -1, 2)) << " rad away"
+        << (angle_between(angle, glm::vec3(0, -1, 4)) < 1e-4 ? " (it is the area-weighted normal: the weights "
+                                                               "are swapped?)" : "");
+    EXPECT_NEAR(glm::length(area), 1.0f, 1e-6f)
+        << "the area-weighted vertex normal " << area << " has length " << glm::length(area)
+        << ", expected 1: normalise the weighted sum";
+    EXPECT_NEAR(glm::length(angle), 1.0f, 1e-6f)
+        << "the angle-weighted vertex normal " << angle << " has length " << glm::length(angle)
+        << ", expected 1: normalise the weighted sum";
 }
 
 // ---------------------------------------------------------------------------------------
@@ -259,8 +313,13 @@ TEST(VertexNormals, SphereNormalsConvergeWithinTheDerivedBound) {
                 worst_error = std::max(worst_error, error);
                 worst_bound = std::max(worst_bound, bound[v]);
             }
-            EXPECT_LT(worst_error, previous_error) << "level " << level;
-            EXPECT_LT(worst_bound, previous_bound) << "level " << level;
+            EXPECT_LT(worst_error, previous_error)
+                << "level " << level << " (" << stacks << " x " << slices << " sphere): the worst normal is "
+                << worst_error << " rad off, not better than the coarser level's " << previous_error
+                << " rad; a finer sphere should give normals closer to the exact ones";
+            EXPECT_LT(worst_bound, previous_bound)
+                << "level " << level << ": the bound of the test's own geometry did not shrink (" << worst_bound
+                << " rad, coarser level " << previous_bound << " rad); the test's sphere is wrong, not your code";
             RecordProperty("max_error_level_" + std::to_string(level) +
                                (w == NormalWeighting::area ? "_area" : "_angle"),
                            std::to_string(worst_error));
@@ -290,13 +349,26 @@ TEST(VertexNormals, DegenerateFacesChangeNothingAndGiveNoNaN) {
     dirty.positions.push_back({std::nanf(""), 0, 0});
     dirty.triangles.push_back(tri(a, b, static_cast<int>(dirty.positions.size()) - 1));  // NaN corner
 
-    for (const Triangle& t : dirty.triangles) EXPECT_TRUE(finite(face_normal(triangle_positions(dirty, t))));
-    EXPECT_EQ(face_normal(triangle_positions(dirty, dirty.triangles[5])), glm::vec3(0.0f));
+    for (std::size_t t = 0; t < dirty.triangles.size(); ++t) {
+        const glm::vec3 fn = face_normal(triangle_positions(dirty, dirty.triangles[t]));
+        EXPECT_TRUE(finite(fn)) << "triangle " << t << ": face_normal() gave " << fn
+                                << "; a degenerate triangle (repeated corner, zero-length edge, collinear or NaN "
+                                   "corners) has the normal (0, 0, 0), never NaN or inf";
+    }
+    EXPECT_EQ(face_normal(triangle_positions(dirty, dirty.triangles[5])), glm::vec3(0.0f))
+        << "triangle (3, 3, 10) repeats a corner: its area is zero, its face normal (0, 0, 0) (do not divide by a "
+           "zero length)";
     for (NormalWeighting w : {NormalWeighting::area, NormalWeighting::angle}) {
         const std::vector<glm::vec3> with = vertex_normals(dirty, w);
         const std::vector<glm::vec3> without = vertex_normals(clean, w);
-        for (std::size_t v = 0; v < without.size(); ++v) EXPECT_EQ(with[v], without[v]) << "vertex " << v;
-        for (const glm::vec3& n : with) EXPECT_TRUE(finite(n));
+        const char* weighting = w == NormalWeighting::area ? "area" : "angle";
+        for (std::size_t v = 0; v < without.size(); ++v)
+            EXPECT_EQ(with[v], without[v])
+                << weighting << " weighting, vertex " << v << ": the degenerate faces changed its normal from "
+                << without[v] << " to " << with[v] << "; a face of zero area must add nothing (weight 0)";
+        for (std::size_t v = 0; v < with.size(); ++v)
+            EXPECT_TRUE(finite(with[v])) << weighting << " weighting, vertex " << v << ": the normal " << with[v]
+                                         << " is not finite; skip a face whose normal is zero or not finite";
     }
 }
 
@@ -309,16 +381,27 @@ TEST(VertexNormals, VertexWithoutAValidFaceGetsPlusZ) {
     m.triangles = {tri(0, 1, 2), tri(4, 4, 0), tri(5, 7, 6), tri(5, 6, 7)};
     for (NormalWeighting w : {NormalWeighting::area, NormalWeighting::angle}) {
         const std::vector<glm::vec3> n = vertex_normals(m, w);
-        ASSERT_EQ(n.size(), m.positions.size());
-        EXPECT_EQ(n[0], glm::vec3(0, 0, 1));  // a real +z from the face (0, 1, 2)
-        EXPECT_EQ(n[3], glm::vec3(0, 0, 1));
-        EXPECT_EQ(n[4], glm::vec3(0, 0, 1));
-        for (int v = 5; v < 8; ++v) EXPECT_EQ(n[v], glm::vec3(0, 0, 1)) << "vertex " << v;
+        const char* weighting = w == NormalWeighting::area ? "area" : "angle";
+        ASSERT_EQ(n.size(), m.positions.size()) << "vertex_normals() gives one normal per position: expected "
+                                                << m.positions.size() << ", seen " << n.size();
+        EXPECT_EQ(n[0], glm::vec3(0, 0, 1))  // a real +z from the face (0, 1, 2)
+            << weighting << " weighting, vertex 0: its one real face (0, 1, 2) gives (0, 0, 1); seen " << n[0];
+        EXPECT_EQ(n[3], glm::vec3(0, 0, 1))
+            << weighting << " weighting, vertex 3 is used by no face: it gets the fallback (0, 0, 1); seen " << n[3];
+        EXPECT_EQ(n[4], glm::vec3(0, 0, 1)) << weighting << " weighting, vertex 4 is only in a degenerate face: it "
+                                            << "gets the fallback (0, 0, 1); seen " << n[4];
+        for (int v = 5; v < 8; ++v)
+            EXPECT_EQ(n[v], glm::vec3(0, 0, 1))
+                << weighting << " weighting, vertex " << v << ": its two faces cancel (a sheet folded flat), the "
+                << "sum is zero, so it gets the fallback (0, 0, 1); seen " << n[v];
     }
     // A mesh with no triangles at all.
     Mesh lonely;
     lonely.positions = {{1, 2, 3}};
-    EXPECT_EQ(vertex_normals(lonely, NormalWeighting::angle), std::vector<glm::vec3>{glm::vec3(0, 0, 1)});
+    const std::vector<glm::vec3> alone = vertex_normals(lonely, NormalWeighting::angle);
+    EXPECT_EQ(alone, std::vector<glm::vec3>{glm::vec3(0, 0, 1)})
+        << "a mesh of one position and no triangles: one normal, the fallback (0, 0, 1); seen " << alone.size()
+        << " normal(s)" << (alone.empty() ? "" : ", the first ") << (alone.empty() ? glm::vec3(0) : alone[0]);
 }
 
 TEST(Normals, ReversedWindingFlipsEveryNormal) {
@@ -329,12 +412,19 @@ TEST(Normals, ReversedWindingFlipsEveryNormal) {
     const Mesh m = uv_sphere(8, 16);
     const Mesh r = reversed(m);
     const auto f = face_normals(m), fr = face_normals(r);
-    for (std::size_t t = 0; t < f.size(); ++t) EXPECT_EQ(fr[t], -f[t]);
+    for (std::size_t t = 0; t < f.size(); ++t)
+        EXPECT_EQ(fr[t], -f[t]) << "triangle " << t << " with corners 1 and 2 swapped: its normal must be exactly "
+                                << "the negated " << -f[t] << ", seen " << fr[t];
     for (NormalWeighting w : {NormalWeighting::area, NormalWeighting::angle}) {
         const auto n = vertex_normals(m, w), nr = vertex_normals(r, w);
         for (std::size_t v = 0; v < n.size(); ++v) {
-            EXPECT_EQ(nr[v], -n[v]) << "vertex " << v;
-            EXPECT_LT(glm::dot(nr[v], m.positions[v]), 0.0f);  // now inward
+            EXPECT_EQ(nr[v], -n[v]) << (w == NormalWeighting::area ? "area" : "angle") << " weighting, vertex " << v
+                                    << " of the sphere wound the other way: expected the negated " << -n[v]
+                                    << ", seen " << nr[v];
+            EXPECT_LT(glm::dot(nr[v], m.positions[v]), 0.0f)  // now inward
+                << "vertex " << v << " of the sphere wound inward: its normal " << nr[v]
+                << " should point into the sphere (a negative dot product with the position " << m.positions[v]
+                << ")";
         }
     }
 }
@@ -352,16 +442,26 @@ TEST(EnsureVertexNormals, KeepsTheObjNormalsUnlessAskedToRecompute) {
     const std::vector<glm::vec3> file_normals = m.normals;
     const Mesh before = m;
     ensure_vertex_normals(m, NormalWeighting::area);
-    EXPECT_EQ(m.normals, file_normals);
+    EXPECT_EQ(m.normals, file_normals) << "every corner has a file normal (vn): ensure_vertex_normals() without "
+                                          "recompute keeps the file's normals (0,1,0) and (1,0,0) as they are";
     for (std::size_t t = 0; t < m.triangles.size(); ++t)
-        for (int k = 0; k < 3; ++k) EXPECT_EQ(m.triangles[t].corners[k].normal, before.triangles[t].corners[k].normal);
+        for (int k = 0; k < 3; ++k)
+            EXPECT_EQ(m.triangles[t].corners[k].normal, before.triangles[t].corners[k].normal)
+                << "triangle " << t << " corner " << k << ": without recompute its normal index stays "
+                << before.triangles[t].corners[k].normal << " (the file's), seen " << m.triangles[t].corners[k].normal;
 
     ensure_vertex_normals(m, NormalWeighting::area, /*recompute=*/true);
-    ASSERT_EQ(m.normals.size(), m.positions.size());
-    for (const Triangle& t : m.triangles)
-        for (const Corner& c : t.corners) {
-            EXPECT_EQ(c.normal, c.position);
-            EXPECT_EQ(m.normals[c.normal], glm::vec3(0, 0, 1));
+    ASSERT_EQ(m.normals.size(), m.positions.size())
+        << "recomputed: one normal per position (4), seen " << m.normals.size();
+    for (std::size_t t = 0; t < m.triangles.size(); ++t)
+        for (const Corner& c : m.triangles[t].corners) {
+            EXPECT_EQ(c.normal, c.position) << "recomputed, triangle " << t << ": a corner's normal index is its "
+                                            << "position index " << c.position << ", seen " << c.normal;
+            EXPECT_EQ(m.normals[c.normal], glm::vec3(0, 0, 1))
+                << "recomputed, triangle " << t << ": the square lies in z = 0, counter-clockwise, so every "
+                << "normal is (0, 0, 1); seen " << m.normals[c.normal]
+                << (m.normals[c.normal] == glm::vec3(0, 1, 0) || m.normals[c.normal] == glm::vec3(1, 0, 0)
+                        ? " (the file's normal: recompute=true must replace them)" : "");
         }
 }
 
@@ -370,14 +470,19 @@ TEST(EnsureVertexNormals, ComputesThemWhenSomeCornerHasNone) {
     // One face with normals, one without: the file's normals cannot serve every corner, so
     // all are recomputed (mixing the two would shade the faces inconsistently).
     Mesh m = parse_obj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 1 0\nf 1//1 2//1 3//1\nf 1 3 4\n", "mixed.obj");
-    EXPECT_FALSE(every_corner_has_normal(m));
+    EXPECT_FALSE(every_corner_has_normal(m)) << "the face `f 1 3 4` has no normals, so not every corner has one";
     ensure_vertex_normals(m, NormalWeighting::angle);
-    EXPECT_TRUE(every_corner_has_normal(m));
-    ASSERT_EQ(m.normals.size(), 4u);
-    for (const Triangle& t : m.triangles)
-        for (const Corner& c : t.corners) {
-            EXPECT_EQ(c.normal, c.position);
-            EXPECT_EQ(m.normals[c.normal], glm::vec3(0, 0, 1));
+    EXPECT_TRUE(every_corner_has_normal(m)) << "after ensure_vertex_normals() every corner must have a normal";
+    ASSERT_EQ(m.normals.size(), 4u) << "some corner had no file normal, so all are recomputed: one per position "
+                                       "(4), seen "
+                                    << m.normals.size();
+    for (std::size_t t = 0; t < m.triangles.size(); ++t)
+        for (const Corner& c : m.triangles[t].corners) {
+            EXPECT_EQ(c.normal, c.position) << "triangle " << t << ": a recomputed corner's normal index is its "
+                                            << "position index " << c.position << ", seen " << c.normal;
+            EXPECT_EQ(m.normals[c.normal], glm::vec3(0, 0, 1))
+                << "triangle " << t << ": the square lies in z = 0, so every recomputed normal is (0, 0, 1); seen "
+                << m.normals[c.normal] << " (mixing in the file's (0, 1, 0) would shade the faces differently)";
         }
 }
 
@@ -391,11 +496,17 @@ TEST(VertexNormals, BunnyHasUnitNormalsPointingOutward) {
     const auto faces = face_normals(bunny);
     for (NormalWeighting w : {NormalWeighting::area, NormalWeighting::angle}) {
         const auto n = vertex_normals(bunny, w);
-        ASSERT_EQ(n.size(), 1839u);
-        for (const glm::vec3& v : n) EXPECT_NEAR(glm::length(v), 1.0f, 1e-6f);
+        const char* weighting = w == NormalWeighting::area ? "area" : "angle";
+        ASSERT_EQ(n.size(), 1839u) << "the bunny has 1839 positions, so 1839 vertex normals; seen " << n.size();
+        for (std::size_t v = 0; v < n.size(); ++v)
+            EXPECT_NEAR(glm::length(n[v]), 1.0f, 1e-6f)
+                << weighting << " weighting, bunny vertex " << v << ": the normal " << n[v] << " has length "
+                << glm::length(n[v]) << ", expected 1";
         double flux = 0;
         for (std::size_t v = 0; v < n.size(); ++v) flux += glm::dot(n[v], bunny.positions[v]);
-        EXPECT_GT(flux, 0.0);
+        EXPECT_GT(flux, 0.0) << weighting << " weighting: Σ n·p over the bunny's vertices is " << flux
+                             << ", expected > 0 (outward normals); the normals point inward: cross product "
+                                "operands swapped?";
         // Each face normal is within 90° of the vertex normals at its corners, save at a few
         // sharp creases: demand it for 99% of the corners.
         std::size_t agree = 0, corners = 0;
@@ -404,7 +515,10 @@ TEST(VertexNormals, BunnyHasUnitNormalsPointingOutward) {
                 ++corners;
                 agree += glm::dot(faces[t], n[c.position]) > 0.0f;
             }
-        EXPECT_GE(static_cast<double>(agree), 0.99 * static_cast<double>(corners));
+        EXPECT_GE(static_cast<double>(agree), 0.99 * static_cast<double>(corners))
+            << weighting << " weighting: only " << agree << " of " << corners << " corners have a vertex normal "
+            << "within 90° of their face's normal, expected at least 99%; is each face's weight added to the "
+               "vertices of that face?";
     }
 }
 
@@ -422,8 +536,10 @@ TEST(Program, WritesItsFiles) {
         EXPECT_NE(run.out.find(name), std::string::npos) << "the program should say it wrote " << name;
     }
     const Image flat = read_image(dir / "bunny_flat_lit.png");
-    ASSERT_EQ(flat.width, 400);
-    ASSERT_EQ(flat.height, 400);
+    ASSERT_EQ(flat.width, 400) << "bunny_flat_lit.png should be 400 x 400 pixels, seen " << flat.width << " x "
+                               << flat.height;
+    ASSERT_EQ(flat.height, 400) << "bunny_flat_lit.png should be 400 x 400 pixels, seen " << flat.width << " x "
+                                << flat.height;
     // Grey (a white light on a white surface), with the corners of the image background.
     long long covered = 0;
     long long coloured = 0;
@@ -431,10 +547,14 @@ TEST(Program, WritesItsFiles) {
         coloured += !(p.r == p.g && p.g == p.b);
         covered += p.r != 0;
     }
-    EXPECT_EQ(coloured, 0);
-    EXPECT_EQ(flat.at(0, 0), Rgb8{});
-    EXPECT_EQ(flat.at(399, 399), Rgb8{});
-    EXPECT_GT(covered, 20000);  // the bunny fills a good part of the view from camera 1
+    EXPECT_EQ(coloured, 0) << coloured << " pixels of bunny_flat_lit.png are not grey; a white light on a white "
+                           << "surface gives r = g = b everywhere";
+    EXPECT_EQ(flat.at(0, 0), Rgb8{}) << "the top-left corner of bunny_flat_lit.png is background, expected black";
+    EXPECT_EQ(flat.at(399, 399), Rgb8{}) << "the bottom-right corner of bunny_flat_lit.png is background, expected "
+                                            "black";
+    EXPECT_GT(covered, 20000)  // the bunny fills a good part of the view from camera 1
+        << "only " << covered << " lit pixels in bunny_flat_lit.png, expected more than 20000: the bunny fills a "
+        << "good part of the view; are the faces lit from the wrong side (normals inward)?";
     // The normals image: every covered pixel decodes to a unit vector (up to 8-bit rounding,
     // at most 1/255 per channel), facing the camera (+z in camera 1's world) mostly.
     const Image normals = read_image(dir / "bunny_normals.png");
@@ -442,11 +562,14 @@ TEST(Program, WritesItsFiles) {
     for (const Rgb8& p : normals.pixels) {
         if (p == Rgb8{}) continue;
         const glm::vec3 n = glm::vec3(p.r, p.g, p.b) / 255.0f * 2.0f - 1.0f;
-        EXPECT_NEAR(glm::length(n), 1.0f, 0.015f);
+        EXPECT_NEAR(glm::length(n), 1.0f, 0.015f)
+            << "a pixel of bunny_normals.png, " << ::testing::PrintToString(p) << ", decodes (c/255·2 − 1) to "
+            << n << " of length " << glm::length(n) << ", expected a unit vector (±0.015 for 8-bit rounding)";
         ++seen;
         facing += n.z > 0.0f;
     }
-    EXPECT_GT(facing, seen * 9 / 10);
+    EXPECT_GT(facing, seen * 9 / 10) << "only " << facing << " of " << seen << " covered pixels of "
+                                     << "bunny_normals.png face the camera (z > 0), expected more than 90%";
     EXPECT_NE(run.out.find("ms"), std::string::npos) << "stage times";
 }
 
@@ -464,9 +587,13 @@ TEST(Program, FlatLitBunnyMatchesItsGolden) {
 TEST(Program, RefusesBadOptions) {
     test::points(2);
     const test::ProgramRun bad = test::run_chapter("--weighting volume --out /tmp/unused-ch05");
-    EXPECT_EQ(bad.exit_code, 1);
+    EXPECT_EQ(bad.exit_code, 1) << "--weighting volume is not a weighting (area or angle): the program should "
+                                   "stop with exit code 1, seen "
+                                << bad.exit_code;
     EXPECT_NE(bad.err.find("chapter-05: error:"), std::string::npos) << bad.err;
     const test::ProgramRun missing = test::run_chapter("--mesh no/such/file.obj --out /tmp/unused-ch05");
-    EXPECT_EQ(missing.exit_code, 1);
+    EXPECT_EQ(missing.exit_code, 1) << "--mesh no/such/file.obj does not exist: the program should stop with exit "
+                                       "code 1, seen "
+                                    << missing.exit_code;
     EXPECT_NE(missing.err.find("chapter-05: error:"), std::string::npos) << missing.err;
 }
