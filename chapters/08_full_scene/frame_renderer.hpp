@@ -13,6 +13,15 @@
 
 namespace chapter08 {
 
+/// A frame's wall-clock time by stage, in milliseconds.
+struct FrameStages {
+    double vertex_ms = 0;   ///< vertices to camera and screen
+    double bin_ms = 0;      ///< triangles culled, set up and binned
+    double raster_ms = 0;   ///< scan conversion and depth test
+    double shade_ms = 0;    ///< shading
+    double resolve_ms = 0;  ///< clearing and writing out the image
+};
+
 /// Draws frames of one scene, keeping what the next frame can reuse.
 class FrameRenderer {
 public:
@@ -67,6 +76,18 @@ public:
 
     /// "fast" or "plain": what draw() uses.
     const char* name() const { return fast_ ? "fast" : "plain"; }
+
+    /// Where the last frame's time went, from its `stats`: the fast renderer's five stages;
+    /// render() has no binning and scans and shades in one loop (all of it under raster_ms).
+    FrameStages stages(const motor::RenderStats& stats) const {
+#ifdef MOTOR_HAVE_FAST_RENDERER
+        if (fast_) {
+            const motor::FastCounts& c = kept_.counts();
+            return {c.vertex_ms, c.bin_ms, c.raster_ms, c.shade_ms, c.resolve_ms};
+        }
+#endif
+        return {stats.times.vertex_ms, 0.0, stats.times.raster_ms, 0.0, stats.times.clear_ms};
+    }
 
     /// The threads the last frame used.
     int threads_used() const {

@@ -149,10 +149,17 @@ void time_frames(const motor::Scene& scene, const motor::View& view, int frames,
     auto draw = [&] { return renderer.draw(view.camera, options, frame); };
     draw();
     std::vector<double> ms;
+    constexpr int stage_count = 5;
+    std::vector<double> shares[stage_count];  // per stage: its share of each frame, in %
     double spent = 0.0;
     for (int i = 0; i < frames && spent < max_timed_ms; ++i) {
-        ms.push_back(draw().times.total_ms);
+        const motor::RenderStats stats = draw();
+        ms.push_back(stats.times.total_ms);
         spent += ms.back();
+        const chapter08::FrameStages s = renderer.stages(stats);
+        const double stage_ms[stage_count] = {s.vertex_ms, s.bin_ms, s.raster_ms, s.shade_ms, s.resolve_ms};
+        for (int k = 0; k < stage_count; ++k)
+            shares[k].push_back(ms.back() > 0.0 ? 100.0 * stage_ms[k] / ms.back() : 0.0);
     }
     if (static_cast<int>(ms.size()) < frames)
         std::printf("  --frames %d: stopped after %zu frames, at the %.0f s limit\n", frames, ms.size(),
@@ -160,6 +167,12 @@ void time_frames(const motor::Scene& scene, const motor::View& view, int frames,
     const motor::Timing t = motor::summarize(ms);
     std::printf("frames=%zu median_ms=%.3f min_ms=%.3f max_ms=%.3f\n", ms.size(), t.median_ms, t.min_ms,
                 t.max_ms);
+    // Each share's own median over the frames, so they need not add up to 100 exactly.
+    const char* stage_names[stage_count] = {"vertex", "bin", "raster", "shade", "resolve"};
+    std::printf("  stages (median share of a frame):");
+    for (int k = 0; k < stage_count; ++k)
+        std::printf(" %s %.1f%%", stage_names[k], motor::summarize(shares[k]).median_ms);
+    std::printf("\n");
     std::size_t mesh = 0;
     for (const motor::SceneObject& o : scene.objects) mesh += motor::mesh_bytes(o.mesh);
     const std::size_t framebuffer = frame.color.size() * sizeof(frame.color[0]) + frame.depth.size() * sizeof(frame.depth[0]);

@@ -236,6 +236,7 @@ struct FastFrameData {
     std::vector<std::int32_t> row_lo, row_hi;  ///< per row: the columns any span reached
     std::vector<RowScratch> scratch;    ///< per thread
     std::vector<long long> band_pixels, band_fragments, band_shaded, band_powf;
+    std::vector<double> band_raster_ms, band_shade_ms, band_resolve_ms;  ///< per band: thread time in each stage
     FastCounts counts;
 
     static constexpr int chunk_shift = 25;
@@ -1522,6 +1523,21 @@ void check_camera(const Scene& scene, int camera) {
                                     std::to_string(scene.cameras.size()) + ")");
 }
 
+/// The wall time of a parallel pass shared among its stages in proportion to the time the
+/// threads spent in each (their sum can exceed the wall time: the threads ran side by side).
+void split_by_thread_time(double wall_ms, const std::vector<double>& raster, const std::vector<double>& shade,
+                          const std::vector<double>& resolve, FastCounts& counts) {
+    double r = 0.0, s = 0.0, w = 0.0;
+    for (const double v : raster) r += v;
+    for (const double v : shade) s += v;
+    for (const double v : resolve) w += v;
+    const double sum = r + s + w;
+    if (!(sum > 0.0)) return;
+    counts.raster_ms = wall_ms * r / sum;
+    counts.shade_ms = wall_ms * s / sum;
+    counts.resolve_ms = wall_ms * w / sum;
+}
+
 // [fast_bands]
 int choose_band_rows(const FastOptions& fast, int width, int height, int threads) {
     if (fast.band_rows > 0) return std::min(fast.band_rows, height);
@@ -1759,6 +1775,9 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
     F.band_fragments.assign(static_cast<std::size_t>(F.bands), 0);
     F.band_shaded.assign(static_cast<std::size_t>(F.bands), 0);
     F.band_powf.assign(static_cast<std::size_t>(F.bands), 0);
+    F.band_raster_ms.assign(static_cast<std::size_t>(F.bands), 0.0);
+    F.band_shade_ms.assign(static_cast<std::size_t>(F.bands), 0.0);
+    F.band_resolve_ms.assign(static_cast<std::size_t>(F.bands), 0.0);
 
     // Vertices: every object's, once, on every thread.
     F.objects.resize(scene.objects.size());
@@ -1863,13 +1882,18 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
     for (int band = 0; band < F.bands; ++band) {
         long long fragments = 0, shaded = 0, powf_calls = 0;
+        Stopwatch part;
         if (forward) {
             const int y_begin = band * F.band_rows, y_end = std::min(F.height, y_begin + F.band_rows);
             fill_background(target.color.data() + static_cast<std::ptrdiff_t>(y_begin) * F.width, (y_end - y_begin) * F.width,
                             scene.background);
         }
         raster_band(F, band, target, forward, &shade_job, &objects, fragments, shaded, powf_calls);
+        F.band_raster_ms[static_cast<std::size_t>(band)] = part.ms();
+        part.restart();
         write_band_depth(F, band, F.scratch[static_cast<std::size_t>(thread_index())], target);
+        F.band_resolve_ms[static_cast<std::size_t>(band)] = part.ms();
+        part.restart();
         F.band_fragments[static_cast<std::size_t>(band)] = fragments;
         F.band_shaded[static_cast<std::size_t>(band)] = shaded;
         F.band_powf[static_cast<std::size_t>(band)] = powf_calls;
@@ -1883,6 +1907,7 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
                           covered, powf_calls);
             F.band_pixels[static_cast<std::size_t>(band)] = covered;
             F.band_powf[static_cast<std::size_t>(band)] = powf_calls;
+            F.band_shade_ms[static_cast<std::size_t>(band)] = part.ms();
         }
     }
     // [fast_visibility_buffer]
@@ -1901,6 +1926,9 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
     stats.times.raster_ms = stage.ms();
     F.counts.band_ms = stats.times.raster_ms - F.counts.triangle_ms;
     stats.times.total_ms = total.ms();
+    F.counts.vertex_ms = stats.times.vertex_ms;
+    F.counts.bin_ms = F.counts.triangle_ms;
+    split_by_thread_time(F.counts.band_ms, F.band_raster_ms, F.band_shade_ms, F.band_resolve_ms, F.counts);
     F.valid = true;
     return stats;
 }

@@ -122,6 +122,15 @@ struct FastCounts {
     long long powf_calls = 0;      ///< pixels whose highlight needed powf()
     double triangle_ms = 0;        ///< of RenderStats' raster_ms: culling, setting up and binning triangles
     double band_ms = 0;            ///< of RenderStats' raster_ms: scanning and shading the bands
+    /// Where the frame's wall-clock time went, stage by stage (they add up to about
+    /// RenderStats' total_ms). The stages that run side by side on the threads (raster,
+    /// shade, resolve) share the wall time of their pass in proportion to the time the
+    /// threads spent in each.
+    double vertex_ms = 0;   ///< vertices and normals to camera and screen, whole meshes culled, lighting set up
+    double bin_ms = 0;      ///< triangles culled, set up and binned (one pass)
+    double raster_ms = 0;   ///< scan conversion: depth test and visibility
+    double shade_ms = 0;    ///< shading the visible pixels
+    double resolve_ms = 0;  ///< clearing and writing out the output image (colour, background, depth)
     int threads = 1;               ///< threads used
     int bands = 1;                 ///< row bands
     bool fell_back = false;        ///< the options were drawn by render() instead
