@@ -14,3 +14,8 @@ motor_target_settings(test-gl)
 set_target_properties(test-gl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 gtest_discover_tests(test-gl DISCOVERY_MODE PRE_TEST TEST_PREFIX "gl."
   WORKING_DIRECTORY ${PROJECT_BINARY_DIR} PROPERTIES LABELS gl)
+
+# The scene benchmark times llvmpipe as Motor's peer through this program (built beside it).
+if(TARGET bench)
+  add_dependencies(bench gl-reference)
+endif()
