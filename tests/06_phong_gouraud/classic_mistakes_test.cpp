@@ -122,17 +122,22 @@ TEST(ClassicMistakes, SpecularOnANegativeDotProduct) {
     // o·r < 0: light from the right, eye on the same side (o = (0.8, 0, 0.6)).
     // Unclamped, ρ = 2 makes (−0.28)² = 0.078 of light out of nothing.
     const glm::vec3 p1 = -2.0f * glm::vec3(0.8f, 0.0f, 0.6f), l1(0.8f, 0.0f, 0.6f);
-    EXPECT_TRUE(no_highlight(lit(shiny, p1, n, l1), "o·r = -0.28 (is the cosine clamped by max(o·r, 0)?)"));
+    EXPECT_TRUE(no_highlight(lit(shiny, p1, n, l1), "o·r = -0.28 (is the cosine clamped by max(o·r, 0)?)"))
+        << "a specular-only material (ρ = 2): (−0.28)² = 0.078 would be light out of nothing";
     // n·l < 0: the light below the surface, the eye grazing it near the mirror direction.
     const glm::vec3 o2 = glm::normalize(glm::vec3(0.0f, -1.0f, 0.05f)), p2 = -2.0f * o2, l2(0.0f, 0.6f, -0.8f);
-    EXPECT_TRUE(no_highlight(lit(shiny, p2, n, l2), "n·l = -0.8, the eye grazing (is the highlight gated by n·l > 0?)"));
+    EXPECT_TRUE(no_highlight(lit(shiny, p2, n, l2), "n·l = -0.8, the eye grazing (is the highlight gated by n·l > 0?)"))
+        << "the light is below the surface: no diffuse and no specular term";
     // n·l < 0 with the eye exactly on the mirror direction below the surface: o = r, o·r = 1,
     // a full highlight (1 with ρ = 2) unless the highlight is gated by n·l > 0.
     const glm::vec3 l3(0.0f, 0.6f, -0.8f), r3(0.0f, -0.6f, -0.8f), p3 = -2.0f * r3;
-    EXPECT_TRUE(no_highlight(lit(shiny, p3, n, l3), "n·l = -0.8, o·r = 1 (is the highlight gated by n·l > 0?)"));
+    EXPECT_TRUE(no_highlight(lit(shiny, p3, n, l3), "n·l = -0.8, o·r = 1 (is the highlight gated by n·l > 0?)"))
+        << "the eye on the mirror direction below the surface: a full highlight 1 unless n·l > 0 gates it";
     // Material 2's ρ = 89.6: the model stays finite where pow(negative, 89.6) is NaN.
     const glm::vec3 c = lit(motor::report_material(2), p1, n, l1);
-    EXPECT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b));
+    EXPECT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b))
+        << "material 2 (ρ = 89.6) where o·r = -0.28: pow(-0.28, 89.6) is NaN, so clamp the cosine (or skip it) "
+           "before the power; seen " << c;
 }
 
 // Gouraud evaluates the model at the corners and blends colours; Phong blends the point and
@@ -145,15 +150,21 @@ TEST(ClassicMistakes, GouraudAndPhongSwapped) {
     const motor::Framebuffer g = dome.draw(motor::ShadingMode::gouraud);
     const motor::Framebuffer p = dome.draw(motor::ShadingMode::phong);
     ASSERT_GT(glm::length(dome.phong(x, y) - dome.gouraud(x, y)), 0.05f) << "the scene does not tell them apart";
-    EXPECT_TRUE(pixel_is(g, x, y, dome.gouraud(x, y), "Gouraud"));
-    EXPECT_TRUE(pixel_is(p, x, y, dome.phong(x, y), "Phong"));
+    const char* gouraud_rule = "Gouraud: the model at the three corners, the colours blended with the pixel's "
+                               "barycentric weights";
+    const char* phong_rule = "Phong: the position and the normal blended, the normal renormalised, the model at "
+                             "the pixel";
+    EXPECT_TRUE(pixel_is(g, x, y, dome.gouraud(x, y), "Gouraud")) << gouraud_rule;
+    EXPECT_TRUE(pixel_is(p, x, y, dome.phong(x, y), "Phong")) << phong_rule;
     // Swapped: each picture fails the other's check.
-    EXPECT_FALSE(pixel_is(p, x, y, dome.gouraud(x, y), "Phong's picture as Gouraud"));
-    EXPECT_FALSE(pixel_is(g, x, y, dome.phong(x, y), "Gouraud's picture as Phong"));
+    EXPECT_FALSE(pixel_is(p, x, y, dome.gouraud(x, y), "Phong's picture as Gouraud"))
+        << "the Phong picture shows Gouraud's colour at the middle pixel: are the two modes swapped?";
+    EXPECT_FALSE(pixel_is(g, x, y, dome.phong(x, y), "Gouraud's picture as Phong"))
+        << "the Gouraud picture has Phong's highlight at the middle pixel: are the two modes swapped?";
     // A few more pixels, off the middle.
     for (const auto& [px, py] : {std::pair{180, 230}, std::pair{215, 190}, std::pair{200, 160}}) {
-        EXPECT_TRUE(pixel_is(g, px, py, dome.gouraud(px, py), "Gouraud"));
-        EXPECT_TRUE(pixel_is(p, px, py, dome.phong(px, py), "Phong"));
+        EXPECT_TRUE(pixel_is(g, px, py, dome.gouraud(px, py), "Gouraud")) << gouraud_rule;
+        EXPECT_TRUE(pixel_is(p, px, py, dome.phong(px, py), "Phong")) << phong_rule;
     }
 }
 
@@ -166,7 +177,8 @@ TEST(ClassicMistakes, NormalNotRenormalisedAfterInterpolation) {
     for (const auto& [x, y] : {std::pair{200, 200}, std::pair{185, 225}, std::pair{212, 185}}) {
         ASSERT_GT(glm::length(dome.phong(x, y, true) - dome.phong(x, y, false)), 1e-3f)
             << "the scene does not tell a renormalised normal from a blended one";
-        EXPECT_TRUE(pixel_is(p, x, y, dome.phong(x, y, true), "Phong, renormalised"));
+        EXPECT_TRUE(pixel_is(p, x, y, dome.phong(x, y, true), "Phong, renormalised"))
+            << "a blend of unit normals is shorter than 1 inside the triangle: renormalise it before the model";
         EXPECT_FALSE(pixel_is(p, x, y, dome.phong(x, y, false), "the blended normal as it is"))
             << ": the picture is the model with the blended normal not renormalised";
     }

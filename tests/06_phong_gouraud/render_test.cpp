@@ -79,6 +79,34 @@ Mesh uv_sphere(const glm::vec3& centre, int stacks, int slices) {
     return m;
 }
 
+/// The name of a shading mode, as the options give it ("gouraud").
+std::string name_of(ShadingMode mode) { return ::testing::PrintToString(mode); }
+
+/// What the drawings below build on, each checked on one hand-computed case: "" when all give
+/// the hand value, else a first line naming the broken stage and the test that shows it. Streamed
+/// first into a failed check's message (only then evaluated), so that a picture that is wrong
+/// because the model is wrong is not blamed on the drawing.
+std::string broken_stage() {
+    try {
+        const std::vector<LightInCamera> on_n{{{0, 0, 5}, glm::vec3(1.0f)}};
+        const glm::vec3 head_on = phong_model(report_material(1), glm::vec3(1), {0, 0, -2}, {0, 0, 1}, glm::vec3(1),
+                                              on_n, SpecularModel::phong);
+        if (glm::length(head_on - glm::vec3(1.2f)) > 1e-5f)
+            return "this test needs phong_model(), which is broken (material 1, light and eye on n: " +
+                   ::testing::PrintToString(head_on) + ", expected 1.2): see the PhongModel tests\n";
+        const std::vector<LightInCamera> lights = lights_in_camera(report_lighting(), report_camera(1));
+        if (lights.size() != 2 || lights[0].position != glm::vec3(2, 2, 0))
+            return "this test needs lights_in_camera(), which is broken: see "
+                   "LightsInCamera.OnlyTheLightsThatAreOnInCameraSpace\n";
+        if (normal_matrix(glm::mat4(1.0f)) != glm::mat3(1.0f))
+            return "this test needs normal_matrix(), which is broken (the identity's is not the identity): see "
+                   "NormalMatrix.NormalsStayPerpendicularUnderTheReportsPrintedCamera2\n";
+    } catch (const std::exception& e) {
+        return std::string("this test needs a function that is not ready: ") + e.what() + "\n";
+    }
+    return "";
+}
+
 /// True when the two framebuffers hold the same bits in channel `c` of every pixel.
 bool channel_identical(const Framebuffer& a, const Framebuffer& b, int c) {
     for (std::size_t i = 0; i < a.color.size(); ++i)
@@ -100,18 +128,30 @@ TEST(Lights, BlueOffLeavesRedAndGreenBitIdentical) {
     const Lighting both = report_lighting();
     Lighting off = both;
     off.lights[1].on = false;
-    ASSERT_EQ(off.lights[1].name, "blue");
+    ASSERT_EQ(off.lights[1].name, "blue") << "report_lighting()'s second light is the blue one, seen \""
+                                          << off.lights[1].name << "\"";
     for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
         const Framebuffer a = draw(bunny, report_material(2), both, mode);
         const Framebuffer b = draw(bunny, report_material(2), off, mode);
-        EXPECT_TRUE(channel_identical(a, b, 0)) << "red, mode " << int(mode);
-        EXPECT_TRUE(channel_identical(a, b, 1)) << "green, mode " << int(mode);
-        EXPECT_FALSE(channel_identical(a, b, 2)) << "blue, mode " << int(mode);
+        EXPECT_TRUE(channel_identical(a, b, 0))
+            << broken_stage() << name_of(mode) << ": switching the blue light (radiance (0, 0, 1)) off changed the "
+            << "red channel; its red contribution is an exact 0, so red must stay bit for bit (a light that is off "
+            << "adds nothing; a light's colour multiplies each channel on its own)";
+        EXPECT_TRUE(channel_identical(a, b, 1))
+            << broken_stage() << name_of(mode) << ": switching the blue light off changed the green channel, which "
+            << "must stay bit for bit";
+        EXPECT_FALSE(channel_identical(a, b, 2))
+            << broken_stage() << name_of(mode) << ": switching the blue light off left blue unchanged: is a light "
+            << "that is off still skipped by lights_in_camera(), and one that is on used?";
         // ... and in the 8-bit image too.
         const Image ia = a.to_image(), ib = b.to_image();
         for (std::size_t i = 0; i < ia.pixels.size(); ++i) {
-            ASSERT_EQ(ia.pixels[i].r, ib.pixels[i].r);
-            ASSERT_EQ(ia.pixels[i].g, ib.pixels[i].g);
+            ASSERT_EQ(ia.pixels[i].r, ib.pixels[i].r)
+                << name_of(mode) << ", 8-bit pixel (" << i % 400 << ", " << i / 400 << "): red " << int(ia.pixels[i].r)
+                << " with the blue light, " << int(ib.pixels[i].r) << " without; expected the same";
+            ASSERT_EQ(ia.pixels[i].g, ib.pixels[i].g)
+                << name_of(mode) << ", 8-bit pixel (" << i % 400 << ", " << i / 400 << "): green "
+                << int(ia.pixels[i].g) << " with the blue light, " << int(ib.pixels[i].g) << " without";
         }
     }
 }
@@ -125,10 +165,15 @@ TEST(Lights, ALightThatIsOffIsALightThatIsNotThere) {
     for (ShadingMode mode : {ShadingMode::gouraud, ShadingMode::phong}) {
         const Framebuffer a = draw(bunny, report_material(1), with, mode);
         const Framebuffer b = draw(bunny, report_material(1), without, mode);
-        for (int c = 0; c < 3; ++c) EXPECT_TRUE(channel_identical(a, b, c)) << "channel " << c;
+        for (int c = 0; c < 3; ++c)
+            EXPECT_TRUE(channel_identical(a, b, c))
+                << broken_stage() << name_of(mode) << ", channel " << "rgb"[c] << ": a red light that is off "
+                << "changed the picture; a light with on = false must be left out entirely";
         // Switched on, the same light changes the picture (so the test can fail).
         with.lights[1].on = true;
-        EXPECT_FALSE(channel_identical(draw(bunny, report_material(1), with, mode), b, 0));
+        EXPECT_FALSE(channel_identical(draw(bunny, report_material(1), with, mode), b, 0))
+            << broken_stage() << name_of(mode) << ": the red light switched on did not change the red channel: are "
+            << "the lights that are on all used?";
         with.lights[1].on = false;
     }
 }
@@ -145,7 +190,11 @@ TEST(Lights, IntensityScalesTheLightsContribution) {
     twice.lights[0].intensity = 2.0f;
     const Framebuffer a = draw(bunny, report_material(1), one, ShadingMode::phong);
     const Framebuffer b = draw(bunny, report_material(1), twice, ShadingMode::phong);
-    for (std::size_t i = 0; i < a.color.size(); ++i) ASSERT_EQ(b.color[i], 2.0f * a.color[i]) << "pixel " << i;
+    for (std::size_t i = 0; i < a.color.size(); ++i)
+        ASSERT_EQ(b.color[i], 2.0f * a.color[i])
+            << broken_stage() << "pixel (" << i % 400 << ", " << i / 400 << "): with intensity 2 the colour is "
+            << b.color[i] << ", expected exactly twice " << a.color[i]
+            << " (material 1 has no ambient term: the colour is linear in the radiance colour × intensity)";
 }
 
 // ---------------------------------------------------------------------------------------
@@ -173,18 +222,28 @@ TEST(Energy, TheUnlitSideGetsTheAmbientTermOnly) {
                 const glm::vec3 c1 = m1.color[m1.index(x, y)], c2 = m2.color[m2.index(x, y)];
                 if (x < 180) {
                     ++dark;
-                    ASSERT_EQ(c1, glm::vec3(0.0f)) << "mode " << int(mode) << " pixel " << x << "," << y;
+                    ASSERT_EQ(c1, glm::vec3(0.0f))
+                        << broken_stage() << name_of(mode) << ", pixel (" << x << ", " << y << ") on the side away "
+                        << "from the light (n·l < 0): material 1 (no ambient) must be black, seen " << c1
+                        << " (is the diffuse term skipped where n·l ≤ 0, and the specular too?)";
                     if (mode == ShadingMode::phong)
-                        ASSERT_EQ(c2, glm::vec3(0.23125f)) << x << "," << y;
+                        ASSERT_EQ(c2, glm::vec3(0.23125f))
+                            << broken_stage() << "phong, pixel (" << x << ", " << y << ") on the unlit side: "
+                            << "material 2 gives exactly its ambient term κ_A·Λ_A = 0.23125, seen " << c2;
                     else  // Gouraud blends three equal colours with weights that sum to 1 ± ε
-                        ASSERT_NEAR(c2.x, 0.23125f, 1e-6f) << x << "," << y;
+                        ASSERT_NEAR(c2.x, 0.23125f, 1e-6f)
+                            << broken_stage() << "gouraud, pixel (" << x << ", " << y << ") on the unlit side: "
+                            << "material 2 gives its ambient term κ_A·Λ_A = 0.23125, seen " << c2;
                 } else if (x >= 220) {
                     bright += c1.x > 0.0f;
-                    ASSERT_GT(c1.x, 0.0f) << "mode " << int(mode) << " pixel " << x << "," << y;
+                    ASSERT_GT(c1.x, 0.0f) << broken_stage() << name_of(mode) << ", pixel (" << x << ", " << y
+                                          << ") on the side facing the light: expected some light, seen " << c1;
                 }
             }
-        EXPECT_GT(dark, 10000);
-        EXPECT_GT(bright, 10000);
+        EXPECT_GT(dark, 10000) << broken_stage() << name_of(mode) << ": only " << dark << " covered pixels left of "
+                               << "column 180, expected more than 10000: is the sphere drawn at all?";
+        EXPECT_GT(bright, 10000) << broken_stage() << name_of(mode) << ": only " << bright << " lit pixels right of "
+                                 << "column 220, expected more than 10000";
     }
 }
 
@@ -205,8 +264,16 @@ TEST(Energy, EveryPixelIsWithinTheModelsBounds) {
                     if (!fb.covered(x, y)) continue;
                     const glm::vec3 c = fb.color[fb.index(x, y)];
                     for (int k = 0; k < 3; ++k) {
-                        ASSERT_GE(c[k], m.ambient[k] * (1.0f - 1e-6f)) << "material " << which;
-                        ASSERT_LE(c[k], upper[k] * (1.0f + 1e-6f)) << "material " << which;
+                        ASSERT_GE(c[k], m.ambient[k] * (1.0f - 1e-6f))
+                            << broken_stage() << "material " << which << ", " << name_of(mode) << ", pixel (" << x
+                            << ", " << y << ") channel " << "rgb"[k] << ": " << c[k] << " is darker than the ambient "
+                            << "term " << m.ambient[k] << " alone: a light must never subtract (a negative n·l or "
+                            << "o·r not clamped?)";
+                        ASSERT_LE(c[k], upper[k] * (1.0f + 1e-6f))
+                            << broken_stage() << "material " << which << ", " << name_of(mode) << ", pixel (" << x
+                            << ", " << y << ") channel " << "rgb"[k] << ": " << c[k] << " is brighter than ambient "
+                            << "plus every light at full strength, " << upper[k]
+                            << " (a cosine above 1: a normal or l not normalised?)";
                     }
                 }
         }
@@ -231,9 +298,15 @@ TEST(Shading, FlatGivesOneColourPerTriangle) {
         std::vector<glm::vec3> seen;
         for (int i = 0; i < 400 * 400; ++i)
             if (fb.depth[i] != -INFINITY) seen.push_back(fb.color[i]);
-        ASSERT_GT(seen.size(), 1000u);
+        ASSERT_GT(seen.size(), 1000u) << broken_stage() << name_of(mode) << ": the triangle covers only "
+                                      << seen.size() << " pixels, expected more than 1000";
         const bool uniform = std::all_of(seen.begin(), seen.end(), [&](const glm::vec3& c) { return c == seen[0]; });
-        EXPECT_EQ(uniform, mode == ShadingMode::flat) << "mode " << int(mode);
+        EXPECT_EQ(uniform, mode == ShadingMode::flat)
+            << broken_stage() << name_of(mode) << ": "
+            << (mode == ShadingMode::flat ? "flat shading must give the whole triangle one colour, the model at its "
+                                            "centroid with the face normal"
+                                          : "smooth shading must vary across a triangle whose corner normals differ, "
+                                            "lit from the side; seen one colour");
     }
 }
 
@@ -245,10 +318,12 @@ TEST(Shading, SmoothModesRefuseAMeshWithoutNormals) {
     options.mode = ShadingMode::phong;
     EXPECT_THROW(draw_lit_mesh(bunny, report_material(1), report_lighting(), report_camera(1),
                                report_projection(), options, fb),
-                 Error);
+                 Error)
+        << "the bunny as loaded has no vertex normals: Phong shading must refuse it with a motor::Error";
     options.mode = ShadingMode::flat;  // flat needs only face normals
     EXPECT_NO_THROW(draw_lit_mesh(bunny, report_material(1), report_lighting(), report_camera(1),
-                                  report_projection(), options, fb));
+                                  report_projection(), options, fb))
+        << "flat shading needs only face normals: it must draw a mesh without vertex normals";
 }
 
 TEST(Shading, CullingBackFacesLeavesTheClosedBunnyUnchanged) {
@@ -263,7 +338,10 @@ TEST(Shading, CullingBackFacesLeavesTheClosedBunnyUnchanged) {
                                          report_camera(camera), CullMode::none);
             const Framebuffer front = draw(bunny, report_material(2), report_lighting(), mode, SpecularModel::phong,
                                            report_camera(camera), CullMode::back);
-            EXPECT_EQ(all.to_image().pixels, front.to_image().pixels) << "camera " << camera;
+            EXPECT_TRUE(all.to_image().pixels == front.to_image().pixels)
+                << broken_stage() << "camera " << camera << ", " << name_of(mode) << ": the picture with back faces "
+                << "culled differs from the one without; the closed bunny hides every back face, so culling must "
+                << "not change a pixel (is the winding in camera space, or the cull test reversed?)";
         }
 }
 
@@ -293,24 +371,34 @@ TEST(Program, WritesItsPictures) {
     for (const char* name : {"bunny_gouraud_material1", "bunny_phong_material1", "bunny_gouraud_material2",
                              "bunny_phong_material2", "bunny_blinn_material2", "bunny_phong_material2_blue_off"}) {
         const fs::path file = dir / (std::string(name) + ".png");
-        ASSERT_TRUE(fs::exists(file)) << file;
-        EXPECT_NE(run.out.find(name), std::string::npos);
+        ASSERT_TRUE(fs::exists(file)) << "the program did not write " << file;
+        EXPECT_NE(run.out.find(name), std::string::npos) << "the program should say it wrote " << name;
         const Image image = read_image(file);
-        EXPECT_EQ(image.width, 400);
-        EXPECT_EQ(image.height, 400);
+        EXPECT_EQ(image.width, 400) << name << " should be 400 x 400 pixels, seen " << image.width << " x "
+                                    << image.height;
+        EXPECT_EQ(image.height, 400) << name << " should be 400 x 400 pixels, seen " << image.width << " x "
+                                     << image.height;
     }
     // The program's pictures are the library's: Phong material 2 against an in-process draw.
     const Image phong2 = read_image(dir / "bunny_phong_material2.png");
-    EXPECT_EQ(phong2.pixels, draw(report_bunny(), report_material(2), report_lighting(), ShadingMode::phong).to_image().pixels);
+    EXPECT_TRUE(phong2.pixels ==
+                draw(report_bunny(), report_material(2), report_lighting(), ShadingMode::phong).to_image().pixels)
+        << "bunny_phong_material2.png differs from draw_lit_mesh() with material 2, Phong, camera 1: the program "
+           "should draw with the library's function and the report's scene";
     // Blue off: red and green unchanged, blue lower somewhere.
     const Image off = read_image(dir / "bunny_phong_material2_blue_off.png");
     bool bluer = false;
     for (std::size_t i = 0; i < off.pixels.size(); ++i) {
-        ASSERT_EQ(off.pixels[i].r, phong2.pixels[i].r);
-        ASSERT_EQ(off.pixels[i].g, phong2.pixels[i].g);
+        ASSERT_EQ(off.pixels[i].r, phong2.pixels[i].r)
+            << "bunny_phong_material2_blue_off.png, pixel (" << i % 400 << ", " << i / 400 << "): red "
+            << int(off.pixels[i].r) << ", with the blue light " << int(phong2.pixels[i].r) << "; expected the same";
+        ASSERT_EQ(off.pixels[i].g, phong2.pixels[i].g)
+            << "bunny_phong_material2_blue_off.png, pixel (" << i % 400 << ", " << i / 400 << "): green "
+            << int(off.pixels[i].g) << ", with the blue light " << int(phong2.pixels[i].g) << "; expected the same";
         bluer = bluer || phong2.pixels[i].b > off.pixels[i].b;
     }
-    EXPECT_TRUE(bluer);
+    EXPECT_TRUE(bluer) << "bunny_phong_material2_blue_off.png is nowhere less blue than bunny_phong_material2.png: "
+                          "is the blue light switched off there?";
     EXPECT_NE(run.out.find(" ms"), std::string::npos) << "stage times";
 }
 
@@ -319,7 +407,8 @@ TEST(Program, RefusesBadOptions) {
     for (const char* bad : {"--camera 4", "--size 0x400", "--weighting volume", "--repeat 0", "--cull front",
                             "--colour red"}) {
         const test::ProgramRun run = test::run_chapter(std::string(bad) + " --out /tmp/unused-ch06");
-        EXPECT_EQ(run.exit_code, 1) << bad;
+        EXPECT_EQ(run.exit_code, 1) << bad << " is a bad option: the program should stop with exit code 1, seen "
+                                    << run.exit_code;
         EXPECT_NE(run.err.find("chapter-06: error:"), std::string::npos) << bad << ": " << run.err;
     }
 }
@@ -353,9 +442,10 @@ TEST(Shading, FlatIsLitAtTheCentroid) {
         ASSERT_NEAR(fb.color[i].r, expected, 1e-6)
             << "pixel (" << i % 400 << ", " << i / 400 << "): flat colour " << fb.color[i].r << ", expected "
             << expected << " = n·l at the centroid (0, -1/3, -3) towards the light (2, -1, -2); "
-            << "0.316228 would be n·l at the first corner";
+            << "0.316228 would be n·l at the first corner" << (broken_stage().empty() ? "" : "\n" + broken_stage());
     }
-    EXPECT_GT(covered, 1000);
+    EXPECT_GT(covered, 1000) << broken_stage() << "the triangle covers only " << covered
+                             << " pixels, expected more than 1000";
 }
 
 TEST(Shading, LightingIsTheSameInEveryCamerasSpace) {
@@ -379,8 +469,10 @@ TEST(Shading, LightingIsTheSameInEveryCamerasSpace) {
         const Image by_hand =
             draw(moved, report_material(2), moved_lighting, mode, SpecularModel::phong, glm::mat4(1.0f)).to_image();
         const ImageError e = compare_images(through, by_hand);
-        EXPECT_EQ(e.coverage_mismatch, 0) << "mode " << int(mode);
-        EXPECT_LE(e.max_abs, 1) << "mode " << int(mode) << ": drawn through camera 3 and drawn with the bunny and "
+        EXPECT_EQ(e.coverage_mismatch, 0)
+            << broken_stage() << name_of(mode) << ": drawn through camera 3 and drawn with the bunny moved by hand "
+            << "cover different pixels (" << e.coverage_mismatch << "): are the positions carried by the camera?";
+        EXPECT_LE(e.max_abs, 1) << broken_stage() << name_of(mode) << ": drawn through camera 3 and drawn with the bunny and "
                                 << "the lights moved by camera 3 differ by up to " << e.max_abs << " (8-bit) in "
                                 << e.pct_diff << "% of the pixels: are the normals, the positions and the lights "
                                 << "all in camera space?";
