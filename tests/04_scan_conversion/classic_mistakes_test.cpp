@@ -46,8 +46,12 @@ TEST(ClassicMistakes, FillRuleGapsOrDoubleHitsOnSharedEdges) {
     const Tri lower{glm::vec2(0, 0), glm::vec2(8, 8), glm::vec2(0, 8)};
     const Tri upper{glm::vec2(0, 0), glm::vec2(8, 0), glm::vec2(8, 8)};
     std::vector<int> hits(n * n, 0);
-    ASSERT_TRUE(ch04::add_hits(lower, n, n, hits));
-    ASSERT_TRUE(ch04::add_hits(upper, n, n, hits));
+    ASSERT_TRUE(ch04::add_hits(lower, n, n, hits))
+        << "the lower triangle (0, 0), (8, 8), (0, 8) put a fragment outside the 8 x 8 device: spans must stay "
+           "within 0..width - 1 and rows within 0..height - 1";
+    ASSERT_TRUE(ch04::add_hits(upper, n, n, hits))
+        << "the upper triangle (0, 0), (8, 0), (8, 8) put a fragment outside the 8 x 8 device: spans must stay "
+           "within 0..width - 1 and rows within 0..height - 1";
     EXPECT_TRUE(each_pixel_once(hits, n, n))
         << "with the top-left rule, a centre on the shared diagonal belongs to exactly one of the two triangles";
 }
@@ -123,7 +127,11 @@ TEST(ClassicMistakes, OneOverZInterpolatedWrongly) {
     };
     using Keys = std::map<std::pair<int, int>, double>;
     const auto matches_ray_cast = [&](const Keys& keys) -> ::testing::AssertionResult {
-        if (keys.size() < 200) return ::testing::AssertionFailure() << "only " << keys.size() << " pixels covered";
+        if (keys.size() < 200)
+            return ::testing::AssertionFailure()
+                   << motor::test::needs("spans from build_edge_buffer() and walk_edge()",
+                                         "EdgeBuffer.KnownTriangleMatchesHandComputedRows")
+                   << ": the steep triangle covers only " << keys.size() << " pixels of 64 x 64, expected 200 or more";
         for (const auto& [pixel, key] : keys) {
             const double want = true_key(pixel.first, pixel.second);
             if (std::abs(key - want) > 2e-5 * want)

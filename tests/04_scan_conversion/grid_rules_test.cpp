@@ -108,8 +108,13 @@ TEST(GridRules, EdgeFunctionsCoverTheEdgeBuffersPixels) {
             covering += std::count(expected.begin(), expected.end(), 1) > 0;
             if (got != expected) {
                 ++differing;
-                ADD_FAILURE() << "bits " << bits << ", kind " << kind << ": (" << t.x[0] << "," << t.y[0] << ") ("
-                              << t.x[1] << "," << t.y[1] << ") (" << t.x[2] << "," << t.y[2] << ")";
+                int differ = 0;
+                for (std::size_t p = 0; p < got.size(); ++p) differ += got[p] != expected[p];
+                ADD_FAILURE() << "the edge functions with the fill rule cover " << differ
+                              << " pixels differently from the edge buffer's spans, on the triangle with grid corners ("
+                              << t.x[0] << ", " << t.y[0] << ") (" << t.x[1] << ", " << t.y[1] << ") (" << t.x[2]
+                              << ", " << t.y[2] << ") at " << bits << " sub-pixel bits (1/" << (1 << bits)
+                              << " px; kind " << kind << ": 0 anywhere, 1 corners on centres, 2 tiny, 3 huge)";
                 if (differing > 5) return;
             }
             // Centres exactly on an edge (f = 0), where only the tie rule decides.
@@ -122,12 +127,20 @@ TEST(GridRules, EdgeFunctionsCoverTheEdgeBuffersPixels) {
                 ch04::Oracle(px, bits).mask(size, size, &on_edges);
                 ties += on_edges;
             }
-            ASSERT_TRUE(steps_agree(t, bits, i % size, (i / 7) % size));
+            ASSERT_TRUE(steps_agree(t, bits, i % size, (i / 7) % size))
+                << "grid_edge() set up at pixel (" << i % size << ", " << (i / 7) % size
+                << ") is not the one set up at (0, 0) stepped there by step_x and step_y, on grid corners (" << t.x[0]
+                << ", " << t.y[0] << ") (" << t.x[1] << ", " << t.y[1] << ") (" << t.x[2] << ", " << t.y[2] << ")";
         }
     }
-    EXPECT_EQ(differing, 0);
-    EXPECT_GT(covering, compared / 4);  // not vacuous: many triangles cover pixels
-    EXPECT_GT(ties, 1000);              // and many centres lie exactly on an edge
+    EXPECT_EQ(differing, 0) << differing << " of " << compared << " triangles covered differently (listed above)";
+    EXPECT_GT(covering, compared / 4)  // not vacuous: many triangles cover pixels
+        << "only " << covering << " of " << compared << " random triangles cover any pixel through scan_triangle(), "
+        << "expected over a quarter: " << test::needs("spans from build_edge_buffer() and walk_edge()",
+                                                      "EdgeBuffer.KnownTriangleMatchesHandComputedRows");
+    EXPECT_GT(ties, 1000)  // and many centres lie exactly on an edge
+        << "only " << ties << " pixel centres lie exactly on an edge in the triangles with corners on centres, "
+        << "expected over 1000";
 }
 
 // A triangle on the grid and its mirror images: centres on horizontal, vertical and
@@ -136,13 +149,19 @@ TEST(GridRules, SharedEdgesThroughCentresHitOnce) {
     test::points(1);
     // fill_rule_value() itself: on the edge (f = 0) a left edge holds the centre and a right
     // one does not; off it, the side alone decides.
-    EXPECT_GE(fill_rule_value(0, false), 0);
-    EXPECT_LT(fill_rule_value(0, true), 0);
+    EXPECT_GE(fill_rule_value(0, false), 0) << "fill_rule_value(0, left edge) = " << fill_rule_value(0, false)
+                                            << ", expected >= 0: a centre exactly on a left edge is in";
+    EXPECT_LT(fill_rule_value(0, true), 0) << "fill_rule_value(0, right edge) = " << fill_rule_value(0, true)
+                                           << ", expected < 0: a centre exactly on a right edge is out";
     for (const std::int64_t f : {std::int64_t(1), std::int64_t(7), std::int64_t(1) << 50}) {
-        EXPECT_GE(fill_rule_value(f, false), 0);
-        EXPECT_LT(fill_rule_value(f, true), 0);
-        EXPECT_LT(fill_rule_value(-f, false), 0);
-        EXPECT_GE(fill_rule_value(-f, true), 0);
+        EXPECT_GE(fill_rule_value(f, false), 0) << "fill_rule_value(" << f << ", left edge) = "
+                                                << fill_rule_value(f, false) << ", expected >= 0 (off the edge, the side alone decides)";
+        EXPECT_LT(fill_rule_value(f, true), 0) << "fill_rule_value(" << f << ", right edge) = "
+                                               << fill_rule_value(f, true) << ", expected < 0 (off the edge, the side alone decides)";
+        EXPECT_LT(fill_rule_value(-f, false), 0) << "fill_rule_value(" << -f << ", left edge) = "
+                                                 << fill_rule_value(-f, false) << ", expected < 0 (off the edge, the side alone decides)";
+        EXPECT_GE(fill_rule_value(-f, true), 0) << "fill_rule_value(" << -f << ", right edge) = "
+                                                << fill_rule_value(-f, true) << ", expected >= 0 (off the edge, the side alone decides)";
     }
     const int bits = 4, S = 1 << bits, size = 8;
     // A square of pixel centres, cut along its diagonal both ways, both windings.
@@ -156,13 +175,19 @@ TEST(GridRules, SharedEdgesThroughCentresHitOnce) {
             for (std::size_t i = 0; i < m.size(); ++i) hits[i] += m[i];
             RasterOptions options;
             options.subpixel_bits = bits;
-            EXPECT_EQ(m, ch04::covered_mask(as_floats(t, bits), size, size, options));
+            EXPECT_EQ(m, ch04::covered_mask(as_floats(t, bits), size, size, options))
+                << "pair " << pair << ": the edge functions cover other pixels than scan_triangle()'s spans for the "
+                << "half square with grid corners (" << t.x[0] << ", " << t.y[0] << ") (" << t.x[1] << ", " << t.y[1]
+                << ") (" << t.x[2] << ", " << t.y[2] << ") at 4 bits";
         }
         // Centres 1 … 5 each way: [lo, hi) on each axis, the top-left rule's square.
         for (int y = 0; y < size; ++y)
             for (int x = 0; x < size; ++x)
                 EXPECT_EQ(hits[static_cast<std::size_t>(y * size + x)], (x >= 1 && x < 6 && y >= 1 && y < 6) ? 1 : 0)
-                    << "pair " << pair << ", pixel (" << x << "," << y << ")";
+                    << "pair " << pair << ", pixel (" << x << ", " << y << ") is hit "
+                    << hits[static_cast<std::size_t>(y * size + x)] << " times by the two halves of the square of "
+                    << "centres 1.5..6.5, expected " << ((x >= 1 && x < 6 && y >= 1 && y < 6) ? 1 : 0)
+                    << ": pixels 1..5 each way, each once (the top-left rule)";
     }
 }
 
@@ -177,8 +202,13 @@ TEST(GridRules, FirstCentreIn32BitsIsTheCourses) {
             if (i < 64) g = (i % 2 ? 1 : -1) * ((1 << 23) - 1 - i / 2);  // the ends of the range
             if (i % 3 == 0) g = (g >> bits << bits) + (1 << bits) / 2;  // exactly on a centre
             const std::int64_t wide = grid_first_centre_unclamped<std::int64_t>(g, bits);
-            ASSERT_EQ(grid_first_centre_unclamped<std::int32_t>(g, bits), wide) << "g " << g << ", bits " << bits;
+            ASSERT_EQ(grid_first_centre_unclamped<std::int32_t>(g, bits), wide)
+                << "grid value g = " << g << " at " << bits << " bits: the first centre at or after it is "
+                << grid_first_centre_unclamped<std::int32_t>(g, bits) << " in 32 bits and " << wide << " in 64";
             const float v = static_cast<float>(g) / static_cast<float>(1 << bits);
-            ASSERT_EQ(wide, first_centre_at_or_after(v, -(1 << 30), 1 << 30)) << "g " << g << ", bits " << bits;
+            ASSERT_EQ(wide, first_centre_at_or_after(v, -(1 << 30), 1 << 30))
+                << "grid value g = " << g << " at " << bits << " bits (x = " << test::number_text(v)
+                << " px): the grid's first centre is " << wide << ", first_centre_at_or_after(x) says "
+                << first_centre_at_or_after(v, -(1 << 30), 1 << 30) << ": both are ceil(x - 1/2)";
         }
 }

@@ -8,12 +8,14 @@
 #include <cstdint>
 #include <random>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include <glm/vec2.hpp>
 
 #include "motor/raster.hpp"
+#include "test_message.hpp"
 
 namespace ch04 {
 
@@ -148,6 +150,35 @@ private:
     std::vector<std::array<long long, 2>> v_;
     long long sign_ = 0;
 };
+
+/// How `seen` differs from `expected`, in words: "covers 15 pixels, expected 15; (4, 4) extra,
+/// (0, 0) missing" (the first few of each), for a message.
+inline std::string pixels_difference(const std::set<Pixel>& seen, const std::set<Pixel>& expected) {
+    std::string text = "covers " + std::to_string(seen.size()) + " pixels, expected " + std::to_string(expected.size());
+    const auto list = [&](const std::set<Pixel>& a, const std::set<Pixel>& b, const char* what) {
+        int shown = 0, more = 0;
+        for (const Pixel& p : a)
+            if (!b.count(p)) {
+                if (shown++ < 4) text += "; (" + std::to_string(p.first) + ", " + std::to_string(p.second) + ") " + what;
+                else ++more;
+            }
+        if (more) text += " and " + std::to_string(more) + " more " + what;
+    };
+    list(seen, expected, "extra");
+    list(expected, seen, "missing");
+    return text;
+}
+
+/// A triangle's corners for a message: "(0.00, 0.00), (5.00, 0.00), (5.00, 5.00)".
+inline std::string corners_text(const Tri& t) {
+    return motor::test::fixed(t[0]) + ", " + motor::test::fixed(t[1]) + ", " + motor::test::fixed(t[2]);
+}
+
+/// The words of a test whose subject needs working spans (a depth or culling test).
+inline std::string spans_needed() {
+    return motor::test::needs("spans from build_edge_buffer() and walk_edge()",
+                              "EdgeBuffer.KnownTriangleMatchesHandComputedRows");
+}
 
 inline Oracle oracle(const Tri& t, int bits = 8) {
     return Oracle({glm::dvec2(t[0]), glm::dvec2(t[1]), glm::dvec2(t[2])}, bits);

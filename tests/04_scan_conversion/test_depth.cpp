@@ -54,6 +54,14 @@ Framebuffer draw_in_order(const std::vector<std::array<glm::vec3, 3>>& tris, con
     return fb;
 }
 
+/// How many pixels of `fb` were drawn.
+int covered_count(const Framebuffer& fb) {
+    int n = 0;
+    for (int y = 0; y < fb.height; ++y)
+        for (int x = 0; x < fb.width; ++x) n += fb.covered(x, y);
+    return n;
+}
+
 }  // namespace
 
 // Two copies of one triangle at the same depth, drawn one after the other: every key ties.
@@ -63,6 +71,9 @@ Framebuffer draw_in_order(const std::vector<std::array<glm::vec3, 3>>& tris, con
 TEST(Depth, EqualKeysKeepTheFirstDrawn) {
     test::points(2);
     const std::array<glm::vec3, 3> tri{glm::vec3(-1, -1, -3), glm::vec3(1, -1, -3), glm::vec3(0, 1, -3)};
+    const int alone = covered_count(draw_in_order({tri}, {0}, 16, 16));
+    ASSERT_GT(alone, 20) << test::needs("spans from build_edge_buffer() and walk_edge()", "EdgeBuffer.KnownTriangleMatchesHandComputedRows") << ": the triangle alone covers " << alone
+                         << " pixels of the 16 x 16 device, expected over 20";
     for (const std::vector<int>& order : {std::vector<int>{0, 1}, std::vector<int>{1, 0}}) {
         const Framebuffer fb = draw_in_order({tri, tri}, order, 16, 16);
         int covered = 0;
@@ -75,7 +86,8 @@ TEST(Depth, EqualKeysKeepTheFirstDrawn) {
                     << "; the one drawn first (triangle " << order[0] << ") must stay, but triangle " << order[1]
                     << ", drawn second, replaced it: a tie is not nearer";
             }
-        EXPECT_GT(covered, 20) << "the triangle should cover some pixels of the 16 x 16 device";
+        EXPECT_GT(covered, 20) << "the two copies cover " << covered
+                               << " pixels of the 16 x 16 device, expected over 20 (as one copy alone does)";
     }
 }
 
@@ -91,12 +103,24 @@ TEST(Depth, OverlapDoesNotDependOnDrawOrder) {
          {glm::vec3(-1.1f, 0.9f, -2.2f), glm::vec3(0.2f, -1.2f, -2.9f), glm::vec3(1.0f, 1.0f, -3.8f)}},
         {{glm::vec3(-1.0f, -1.0f, -3.0f), glm::vec3(1.0f, -1.0f, -3.0f), glm::vec3(0.0f, 1.0f, -3.0f)},
          {glm::vec3(-0.6f, 0.7f, -2.5f), glm::vec3(0.1f, -0.9f, -2.4f), glm::vec3(0.8f, 0.6f, -2.6f)}}};
-    for (const auto& tris : pairs) {
+    for (std::size_t pair = 0; pair < pairs.size(); ++pair) {
+        const auto& tris = pairs[pair];
+        const Framebuffer only_a = draw_in_order(tris, {0}, w, h), only_b = draw_in_order(tris, {1}, w, h);
+        ASSERT_GT(covered_count(only_a), 300) << test::needs("spans from build_edge_buffer() and walk_edge()", "EdgeBuffer.KnownTriangleMatchesHandComputedRows") << ": pair " << pair
+                                              << "'s first triangle alone covers " << covered_count(only_a)
+                                              << " pixels of 96 x 96, expected over 300";
         const Framebuffer ab = draw_in_order(tris, {0, 1}, w, h);
         const Framebuffer ba = draw_in_order(tris, {1, 0}, w, h);
-        EXPECT_EQ(ab.depth, ba.depth);
-        EXPECT_TRUE(ab.color == ba.color);
-        const Framebuffer only_a = draw_in_order(tris, {0}, w, h), only_b = draw_in_order(tris, {1}, w, h);
+        int depth_differ = 0, colour_differ = 0;
+        for (std::size_t i = 0; i < ab.depth.size(); ++i) {
+            depth_differ += !(ab.depth[i] == ba.depth[i]);
+            colour_differ += !(ab.color[i] == ba.color[i]);
+        }
+        EXPECT_EQ(ab.depth, ba.depth) << "pair " << pair << ": " << depth_differ
+                                      << " pixels keep a different depth key drawn in the order 0, 1 than 1, 0: "
+                                         "the depth test keeps the nearer key whatever the order";
+        EXPECT_TRUE(ab.color == ba.color) << "pair " << pair << ": " << colour_differ
+                                          << " pixels show another triangle drawn in the order 0, 1 than 1, 0";
         int both = 0, decided = 0;
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
@@ -105,10 +129,16 @@ TEST(Depth, OverlapDoesNotDependOnDrawOrder) {
                 const double ka = analytic_key(tris[0], x, y, w, h), kb = analytic_key(tris[1], x, y, w, h);
                 if (std::abs(ka - kb) < 1e-5 * std::max(ka, kb)) continue;  // the crossing line itself
                 ++decided;
-                EXPECT_EQ(ab.color[ab.index(x, y)].r, ka > kb ? 1.0f : 2.0f) << "pixel " << x << ", " << y;
+                EXPECT_EQ(ab.color[ab.index(x, y)].r, ka > kb ? 1.0f : 2.0f)
+                    << "pair " << pair << ", pixel (" << x << ", " << y << "): triangle "
+                    << ab.color[ab.index(x, y)].r - 1 << " is shown, but triangle " << (ka > kb ? 0 : 1)
+                    << " is nearer (1/z " << test::fixed(std::max(ka, kb), 5) << " against "
+                    << test::fixed(std::min(ka, kb), 5) << "): the larger key 1/z is the nearer";
             }
-        EXPECT_GT(both, 300);
-        EXPECT_GT(decided, both - 10);
+        EXPECT_GT(both, 300) << "pair " << pair << ": the two triangles overlap on " << both
+                             << " pixels of 96 x 96, expected over 300";
+        EXPECT_GT(decided, both - 10) << "pair " << pair << ": " << both - decided << " of the " << both
+                                      << " shared pixels are within 1e-5 of a tie, expected under 10";
     }
 }
 
@@ -137,8 +167,11 @@ TEST(Depth, InterpolatedKeyIsThePlaneAtPixelCentres) {
             ++checked;
         });
     }
-    EXPECT_LE(worst, 1e-6);
-    EXPECT_GT(checked, 200000);
+    EXPECT_LE(worst, 1e-6) << "the interpolated depth is off the plane through the three snapped corners by up to "
+                           << worst << " (relative), expected within 1e-6: is depth interpolated at the pixel "
+                              "centre (x + 1/2, y + 1/2), from the snapped corners?";
+    EXPECT_GT(checked, 200000) << "only " << checked
+                               << " fragments from 200 random triangles on 200 x 200, expected over 200000";
     std::cout << "largest relative depth error: " << worst << " over " << checked << " fragments\n";
 }
 
@@ -241,12 +274,20 @@ TEST(Depth, PerspectiveCorrectWeightsMatchDoublePrecision) {
             worst_affine = std::max(worst_affine, glm::length(screen_weights(f.x, f.y, false) - glm::dvec3(f.bary)));
         });
     }
-    EXPECT_LE(worst, 1e-5);
-    EXPECT_LE(worst_cut, 1e-5);
-    EXPECT_LE(worst_sliver, 1e-5);
-    EXPECT_LE(worst_affine, 1e-5);
-    EXPECT_GT(checked, 50000);
-    EXPECT_GT(checked_cut, 20000);
+    EXPECT_LE(worst, 1e-5) << "the perspective-correct weights are off the double-precision solution by up to "
+                           << worst << ", expected within 1e-5: weights lambda_k / w_k, renormalised to sum 1";
+    EXPECT_LE(worst_cut, 1e-5) << "on triangles cut by the near plane the weights are off by up to " << worst_cut
+                               << ", expected within 1e-5: the weights must refer to the whole triangle's corners, "
+                                  "not the clipped polygon's";
+    EXPECT_LE(worst_sliver, 1e-5) << "against the same formula in double on the float screen corners the weights are "
+                                     "off by up to "
+                                  << worst_sliver << ", expected within 1e-5";
+    EXPECT_LE(worst_affine, 1e-5) << "with Interpolation::affine the weights are off the screen-space barycentrics by "
+                                     "up to "
+                                  << worst_affine << ", expected within 1e-5: affine weights are not divided by w";
+    EXPECT_GT(checked, 50000) << "only " << checked << " fragments of uncut triangles checked, expected over 50000";
+    EXPECT_GT(checked_cut, 20000) << "only " << checked_cut
+                                  << " fragments of triangles cut by the near plane checked, expected over 20000";
     std::cout << "largest weight error (length of the difference): exact reference " << worst << " (uncut, "
               << checked << " fragments), " << worst_cut << " (cut by the near plane, " << checked_cut
               << "); same float corners " << worst_sliver << " (" << checked_sliver << "); affine " << worst_affine
@@ -275,12 +316,16 @@ TEST(Culling, DropsExactlyTheClockwiseTriangles) {
             EXPECT_TRUE(culled.empty()) << "triangle " << i << " runs clockwise but was drawn";
             ++dropped;
         } else {
-            EXPECT_EQ(culled, all) << "triangle " << i;
+            EXPECT_EQ(culled, all) << "triangle " << i << " runs counter-clockwise (seen on the y-down screen) and "
+                                   << "keeps " << culled.size() << " of its " << all.size()
+                                   << " pixels with CullMode::back, expected all";
             ++kept;
         }
     }
-    EXPECT_GT(dropped, 100);
-    EXPECT_GT(kept, 100);
+    EXPECT_GT(dropped, 100) << "only " << dropped << " of 400 random triangles were clockwise and drawn, expected over "
+                            << "100: " << test::needs("spans from build_edge_buffer() and walk_edge()", "EdgeBuffer.KnownTriangleMatchesHandComputedRows");
+    EXPECT_GT(kept, 100) << "only " << kept << " of 400 random triangles were counter-clockwise and drawn, expected "
+                         << "over 100: " << test::needs("spans from build_edge_buffer() and walk_edge()", "EdgeBuffer.KnownTriangleMatchesHandComputedRows");
 }
 
 // Culling in 3-D: a closed cube (its triangles counter-clockwise seen from outside) seen
@@ -306,7 +351,8 @@ TEST(Culling, KeepsExactlyTheFacesTurnedTowardsTheEye) {
                 cube.triangles.push_back(tri);
             }
         }
-    ASSERT_EQ(cube.triangles.size(), 12u);
+    ASSERT_EQ(cube.triangles.size(), 12u) << "the test's cube has " << cube.triangles.size()
+                                          << " triangles, expected 12";
     const glm::dvec3 eye(1.9, 1.3, 2.6);
     const glm::mat4 world_to_clip = projection() * world_to_camera(look_at_frame(glm::vec3(eye), {0, 0, 0}, {0, 1, 0}));
     const std::vector<glm::vec4> clip = transform_positions(cube, world_to_clip);
@@ -323,8 +369,12 @@ TEST(Culling, KeepsExactlyTheFacesTurnedTowardsTheEye) {
                 p2(cube.positions[c[2].position]);
             const bool faces_eye = glm::dot(glm::cross(p1 - p0, p2 - p0), eye - p0) > 0.0;
             front += faces_eye;
-            EXPECT_EQ(drawn[t], mode == CullMode::none || faces_eye) << "triangle " << t;
+            EXPECT_EQ(drawn[t], mode == CullMode::none || faces_eye)
+                << "cube triangle " << t << (faces_eye ? " faces" : " turns away from") << " the eye at (1.9, 1.3, 2.6) and "
+                << (drawn[t] ? "was drawn" : "was not drawn") << " with "
+                << (mode == CullMode::none ? "CullMode::none (every triangle draws)" : "CullMode::back (only the ones facing the eye draw)");
         }
-        EXPECT_EQ(front, 6);  // three faces of the cube are seen from this corner direction
+        EXPECT_EQ(front, 6) << front << " of the cube's triangles face the eye, expected 6: three faces of the cube "
+                            << "are seen from this corner direction";
     }
 }

@@ -67,21 +67,36 @@ TEST(FillRule, SquareSplitOnEitherDiagonal) {
             (x >= y ? x_ge_y : x_lt_y).insert({x, y});
             (x + y <= 3 ? sum_le_3 : sum_ge_4).insert({x, y});
         }
-    ASSERT_EQ(x_ge_y.size(), 15u);
-    ASSERT_EQ(sum_ge_4.size(), 15u);
-    EXPECT_EQ(covered(upper_right, 16, 16), x_ge_y);
-    EXPECT_EQ(covered(lower_left, 16, 16), x_lt_y);
+    ASSERT_EQ(x_ge_y.size(), 15u) << "the test's set {x >= y} has " << x_ge_y.size() << " pixels, expected 15";
+    ASSERT_EQ(sum_ge_4.size(), 15u) << "the test's set {x + y >= 4} has " << sum_ge_4.size() << " pixels, expected 15";
+    EXPECT_EQ(covered(upper_right, 16, 16), x_ge_y)
+        << "upper-right triangle (0, 0), (5, 0), (5, 5) " << pixels_difference(covered(upper_right, 16, 16), x_ge_y)
+        << ": the diagonal is its left edge, so it takes the 5 centres on it, {x >= y}";
+    EXPECT_EQ(covered(lower_left, 16, 16), x_lt_y)
+        << "lower-left triangle (0, 0), (5, 5), (0, 5) " << pixels_difference(covered(lower_left, 16, 16), x_lt_y)
+        << ": the diagonal is its right edge, so it leaves the centres on it, {x < y}";
 
     const Tri upper_left{glm::vec2(0, 0), glm::vec2(5, 0), glm::vec2(0, 5)};
     const Tri lower_right{glm::vec2(5, 0), glm::vec2(5, 5), glm::vec2(0, 5)};
-    EXPECT_EQ(covered(upper_left, 16, 16), sum_le_3);
-    EXPECT_EQ(covered(lower_right, 16, 16), sum_ge_4);
+    EXPECT_EQ(covered(upper_left, 16, 16), sum_le_3)
+        << "upper-left triangle (0, 0), (5, 0), (0, 5) " << pixels_difference(covered(upper_left, 16, 16), sum_le_3)
+        << ": the diagonal x + y = 5 is its right edge, so the centres on it (x + y = 4) are out";
+    EXPECT_EQ(covered(lower_right, 16, 16), sum_ge_4)
+        << "lower-right triangle (5, 0), (5, 5), (0, 5) " << pixels_difference(covered(lower_right, 16, 16), sum_ge_4)
+        << ": the diagonal x + y = 5 is its left edge, so the centres on it (x + y = 4) are in";
 
     // Either winding gives the same pixels; the whole square is (0..4)², each pixel once.
-    EXPECT_EQ(covered({upper_right[0], upper_right[2], upper_right[1]}, 16, 16), x_ge_y);
+    EXPECT_EQ(covered({upper_right[0], upper_right[2], upper_right[1]}, 16, 16), x_ge_y)
+        << "the upper-right triangle wound the other way, (0, 0), (5, 5), (5, 0), "
+        << pixels_difference(covered({upper_right[0], upper_right[2], upper_right[1]}, 16, 16), x_ge_y)
+        << ": left and right are decided by where the triangle lies, not by the winding";
     const Counts c = count({upper_right, lower_left}, 16, 16);
-    EXPECT_EQ(c.max_hits(), 1);
-    EXPECT_EQ(hit_set(c, 16), rect_pixels(0, 0, 5, 5));
+    EXPECT_EQ(c.max_hits(), 1) << "a pixel of the square is hit " << c.max_hits()
+                               << " times by its two halves, expected once: a centre on the shared diagonal goes to "
+                                  "one triangle only";
+    EXPECT_EQ(hit_set(c, 16), rect_pixels(0, 0, 5, 5))
+        << "the two halves together " << pixels_difference(hit_set(c, 16), rect_pixels(0, 0, 5, 5))
+        << ": the square (0, 0)-(5, 5) holds the centres of pixels 0..4 each way";
 }
 
 namespace {
@@ -156,9 +171,11 @@ void expect_fan_watertight(glm::dvec2 centre, std::uint32_t seed) {
     const int w = 400, h = 400;
     const Fan fan = make_fan(centre, 1000, 150.0, seed);
     // The rim must not pass through a centre, so that "inside the polygon" is unambiguous.
-    ASSERT_GT(rim_clearance(fan.rim, centre, 150.0, w, h), 1e-7);
+    ASSERT_GT(rim_clearance(fan.rim, centre, 150.0, w, h), 1e-7)
+        << "the test's fan rim passes within 1e-7 px of a pixel centre (seed " << seed << ")";
     const Counts c = count(fan.tris, w, h);
-    ASSERT_TRUE(c.inside);
+    ASSERT_TRUE(c.inside) << "a fan triangle around (" << centre.x << ", " << centre.y
+                          << ") put a fragment outside the 400 x 400 device";
     EXPECT_EQ(c.max_hits(), 1) << "some pixel was hit by two triangles of the fan";
     const std::vector<char> inside = inside_mask(fan.rim, w, h);
     long long expected = 0, wrong = 0;
@@ -166,10 +183,14 @@ void expect_fan_watertight(glm::dvec2 centre, std::uint32_t seed) {
         expected += inside[i];
         wrong += (c.hits[i] > 0) != (inside[i] != 0);
     }
-    EXPECT_GT(expected, 60000);
-    EXPECT_EQ(wrong, 0) << "pixels where coverage differs from the centres inside the fan's polygon";
+    EXPECT_GT(expected, 60000) << "the test's fan polygon holds only " << expected << " centres, expected over 60000";
+    EXPECT_EQ(wrong, 0) << wrong << " pixels where coverage differs from the centres inside the fan's polygon "
+                        << "(of " << expected << " inside): a gap or an extra pixel along the spokes or the rim";
     // The fan's centre pixel is covered exactly once although 1000 triangles meet there.
-    EXPECT_EQ(c.hits[static_cast<std::size_t>(std::floor(centre.y)) * w + static_cast<int>(std::floor(centre.x))], 1);
+    const int at_centre =
+        c.hits[static_cast<std::size_t>(std::floor(centre.y)) * w + static_cast<int>(std::floor(centre.x))];
+    EXPECT_EQ(at_centre, 1) << "the pixel at the fan's centre (" << centre.x << ", " << centre.y << ") is hit "
+                            << at_centre << " times, expected once although 1000 triangles meet there";
 }
 
 }  // namespace
@@ -198,7 +219,8 @@ TEST(FillRule, IncrementalSteppingIsStillWatertight) {
     RasterOptions incremental;
     incremental.stepping = EdgeStepping::incremental;
     const Counts c = count(fan.tris, w, h, incremental);
-    EXPECT_EQ(c.max_hits(), 1);
+    EXPECT_EQ(c.max_hits(), 1) << "with incremental stepping a pixel of the fan is hit " << c.max_hits()
+                               << " times, expected once: the two triangles of a shared edge step it alike";
     const std::vector<char> inside = inside_mask(fan.rim, w, h);
     int mismatches = 0;
     for (int y = 0; y < h; ++y)
@@ -208,7 +230,8 @@ TEST(FillRule, IncrementalSteppingIsStillWatertight) {
                 distance_to_rim(fan.rim, {x + 0.5, y + 0.5}) > 0.01)
                 ++mismatches;
         }
-    EXPECT_EQ(mismatches, 0);
+    EXPECT_EQ(mismatches, 0) << mismatches << " pixels farther than 0.01 px from the rim are covered differently from "
+                             << "the fan's polygon with incremental stepping: does x start at the first row's centre?";
 }
 
 // A pair of triangles sharing an edge, moved in 1/256-px steps over two pixels, and then
@@ -235,8 +258,8 @@ TEST(FillRule, SharedEdgeSlidInSubpixelStepsNeverGapsOrDoubles) {
         double_hits += slid.max_hits() > 1;
         mismatches += hit_set(slid, w) != quad2.pixels(w, h);
     }
-    EXPECT_EQ(double_hits, 0) << "steps with a pixel hit by both triangles";
-    EXPECT_EQ(mismatches, 0) << "steps where the pair did not cover exactly the quad";
+    EXPECT_EQ(double_hits, 0) << double_hits << " of 1026 steps with a pixel hit by both triangles";
+    EXPECT_EQ(mismatches, 0) << mismatches << " of 1026 steps where the pair did not cover exactly the quad";
 }
 
 // The classic mistake, the report's own buffer: int(x), rows int(y1+1)…int(y2), spans
@@ -256,19 +279,27 @@ TEST(FillRule, ReportTruncatingBufferDoubleHitsTheSharedEdge) {
     for (int i = 0; i < 256; ++i) {
         if (hits[i] == 1) once.insert({i % 16, i / 16});
         if (hits[i] == 2) twice.insert({i % 16, i / 16});
-        EXPECT_LE(hits[i], 2);
+        EXPECT_LE(hits[i], 2) << "the report's buffer hits pixel (" << i % 16 << ", " << i / 16 << ") " << hits[i]
+                              << " times, expected at most 2";
     }
     std::set<Pixel> diagonal;
     for (int y = 1; y <= 5; ++y) diagonal.insert({y, y});
-    EXPECT_EQ(twice, diagonal);
-    EXPECT_EQ(set_union(once, twice), rect_pixels(0, 1, 6, 6));
+    EXPECT_EQ(twice, diagonal) << "the report's truncating buffer: the pixels hit twice " << pixels_difference(twice, diagonal)
+                               << ": by hand, (y, y) for y = 1..5";
+    EXPECT_EQ(set_union(once, twice), rect_pixels(0, 1, 6, 6))
+        << "the report's truncating buffer " << pixels_difference(set_union(once, twice), rect_pixels(0, 1, 6, 6))
+        << ": by hand, rows 1..5 and columns 0..5 (a one-pixel shift down and right)";
 
     // And on a fan: every shared spoke is hit twice, where the rule hits nothing twice.
     const Fan fan = make_fan({32.5, 32.5}, 24, 20.0, 14);
     std::vector<int> fan_hits(64 * 64, 0);
     for (const Tri& t : fan.tris) chapter04::report_fill(t, 64, 64, [&](int x, int y) { ++fan_hits[y * 64 + x]; });
-    EXPECT_GT(std::count_if(fan_hits.begin(), fan_hits.end(), [](int n) { return n > 1; }), 24);
-    EXPECT_EQ(count(fan.tris, 64, 64).max_hits(), 1);
+    const auto doubled = std::count_if(fan_hits.begin(), fan_hits.end(), [](int n) { return n > 1; });
+    EXPECT_GT(doubled, 24) << "the report's buffer hits " << doubled << " pixels of a 24-triangle fan twice, "
+                           << "expected over 24 (each shared spoke)";
+    EXPECT_EQ(count(fan.tris, 64, 64).max_hits(), 1)
+        << "the course's scan converter hits a pixel of the 24-triangle fan " << count(fan.tris, 64, 64).max_hits()
+        << " times, expected once: the top-left rule hits nothing twice";
 }
 
 // The oracle: 1600 random triangles (fixed seed), each compared pixel for pixel with the
@@ -306,16 +337,23 @@ TEST(FillRule, RandomTrianglesMatchExactOracle) {
         empty += std::count(expected.begin(), expected.end(), 1) == 0;
         if (got != expected) {
             ++differing;
-            ADD_FAILURE() << "triangle " << i << " (" << t[0].x << ", " << t[0].y << ") (" << t[1].x << ", "
-                          << t[1].y << ") (" << t[2].x << ", " << t[2].y << ") bits " << bits << ": "
-                          << std::count(got.begin(), got.end(), 1) << " pixels, oracle "
-                          << std::count(expected.begin(), expected.end(), 1);
+            std::set<Pixel> got_set, expected_set;
+            for (std::size_t p = 0; p < got.size(); ++p) {
+                if (got[p]) got_set.insert({static_cast<int>(p % w), static_cast<int>(p / w)});
+                if (expected[p]) expected_set.insert({static_cast<int>(p % w), static_cast<int>(p / w)});
+            }
+            ADD_FAILURE() << "triangle " << i << " (" << test::number_text(t[0].x) << ", " << test::number_text(t[0].y)
+                          << ") (" << test::number_text(t[1].x) << ", " << test::number_text(t[1].y) << ") ("
+                          << test::number_text(t[2].x) << ", " << test::number_text(t[2].y) << ") at " << bits
+                          << " sub-pixel bits " << pixels_difference(got_set, expected_set)
+                          << " (the top-left rule worked out exactly on the snapped corners)";
             if (differing > 5) break;
         }
     }
-    EXPECT_EQ(differing, 0);
-    EXPECT_EQ(compared, 1600);
-    EXPECT_GT(ties, 200) << "the random set should put many centres exactly on edges";
-    EXPECT_LT(empty, 800);
+    EXPECT_EQ(differing, 0) << differing << " random triangles covered differently from the oracle (listed above)";
+    EXPECT_EQ(compared, 1600) << "the comparison stopped after " << compared << " of 1600 triangles (the first 6 "
+                              << "that differ are listed above)";
+    EXPECT_GT(ties, 200) << "only " << ties << " centres exactly on edges: the random set should put many there";
+    EXPECT_LT(empty, 800) << empty << " of 1600 random triangles cover no pixel by the oracle, expected under 800";
     std::cout << ties << " centres exactly on an edge's line\n";
 }

@@ -29,27 +29,36 @@ TEST(Program, WritesItsFilesAndMatchesGolden) {
     const fs::path out = motor::test::output_dir() / "out";
     const motor::test::ProgramRun run = motor::test::run_chapter("--out '" + out.string() + "' --frames 3");
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    EXPECT_EQ(run.err, "");
+    EXPECT_EQ(run.err, "") << "chapter-04 wrote to stderr on a good run: " << run.err;
     for (const char* stage : {"load", "transform", "scan conversion", "truncation demo"})
         EXPECT_NE(run.out.find(stage), std::string::npos) << "no stage " << stage << " in\n" << run.out;
     for (const char* file : {"bunny_flat.png", "bunny_depth.png", "report_truncation_gaps.png", "top_left_rule.png",
                              "fig2_edge_buffer.svg"}) {
-        ASSERT_TRUE(fs::exists(out / file)) << file;
-        EXPECT_GT(fs::file_size(out / file), 200u) << file;
+        ASSERT_TRUE(fs::exists(out / file)) << "chapter-04 did not write " << file << " into --out";
+        EXPECT_GT(fs::file_size(out / file), 200u) << file << " is only " << fs::file_size(out / file)
+                                                   << " bytes, expected over 200";
         EXPECT_NE(run.out.find(file), std::string::npos) << "the program does not say it wrote " << file;
     }
     const motor::Image flat = motor::read_image(out / "bunny_flat.png");
     const motor::Image depth = motor::read_image(out / "bunny_depth.png");
-    ASSERT_EQ(flat.width, 400);
-    ASSERT_EQ(flat.height, 400);
+    ASSERT_EQ(flat.width, 400) << "bunny_flat.png is " << flat.width << " pixels wide, expected 400";
+    ASSERT_EQ(flat.height, 400) << "bunny_flat.png is " << flat.height << " pixels high, expected 400";
     for (std::size_t i = 0; i < flat.pixels.size(); ++i)
-        ASSERT_EQ(flat.pixels[i] == motor::Rgb8{}, depth.pixels[i] == motor::Rgb8{}) << "pixel " << i;
+        ASSERT_EQ(flat.pixels[i] == motor::Rgb8{}, depth.pixels[i] == motor::Rgb8{})
+            << "pixel (" << i % 400 << ", " << i / 400 << ") is "
+            << (flat.pixels[i] == motor::Rgb8{} ? "background" : "covered") << " in bunny_flat.png but "
+            << (depth.pixels[i] == motor::Rgb8{} ? "background" : "covered")
+            << " in bunny_depth.png: both images come from the same fragments";
     // The normalised bunny seen from 2 units away with a 60° field of view fills a good part.
-    EXPECT_GT(covered_pixels(flat), 30000);
-    EXPECT_LT(covered_pixels(flat), 120000);
+    EXPECT_GT(covered_pixels(flat), 30000) << "the bunny covers " << covered_pixels(flat)
+                                           << " of the 400 x 400 pixels, expected 30000 to 120000";
+    EXPECT_LT(covered_pixels(flat), 120000) << "the bunny covers " << covered_pixels(flat)
+                                            << " of the 400 x 400 pixels, expected 30000 to 120000";
     motor::test::expect_matches_golden(flat, "04_scan_conversion_bunny_flat", {4.0, 0.1});
     // The SVG figure names the edges and their sides.
-    EXPECT_GT(fs::file_size(out / "fig2_edge_buffer.svg"), 2000u);
+    EXPECT_GT(fs::file_size(out / "fig2_edge_buffer.svg"), 2000u)
+        << "fig2_edge_buffer.svg is only " << fs::file_size(out / "fig2_edge_buffer.svg")
+        << " bytes, expected over 2000 (the figure names the edges and their sides)";
 }
 
 // The bunny is closed: every eye ray that meets it enters through a face turned towards
@@ -66,7 +75,8 @@ TEST(Program, CullingDoesNotChangeTheClosedBunnysCoverage) {
     long long differ = 0;
     for (std::size_t i = 0; i < a.pixels.size(); ++i)
         differ += (a.pixels[i] == motor::Rgb8{}) != (b.pixels[i] == motor::Rgb8{});
-    EXPECT_EQ(differ, 0);
+    EXPECT_EQ(differ, 0) << differ << " pixels are covered with --cull on and not with --cull off, or the other way: "
+                         << "the bunny is closed, so culling the faces turned away may not change its outline";
 }
 
 // Bad options and a missing mesh: one line on stderr, exit status 1, nothing written.
@@ -76,9 +86,12 @@ TEST(Program, RefusesBadInputWithOneLine) {
     for (const std::string args : {"--frames 0", "--subpixel 40", "--stepping sideways", "--mesh no/such.obj",
                                    "--size 0x10", "--colour index"}) {
         const auto run = motor::test::run_chapter("--out '" + dir.string() + "' " + args);
-        EXPECT_EQ(run.exit_code, 1) << args;
-        EXPECT_EQ(run.err.rfind("chapter-04: error: ", 0), 0u) << args << ": " << run.err;
-        EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << args;
-        EXPECT_FALSE(fs::exists(dir)) << args;
+        EXPECT_EQ(run.exit_code, 1) << "chapter-04 " << args << " exits with " << run.exit_code
+                                    << ", expected 1 (bad input)";
+        EXPECT_EQ(run.err.rfind("chapter-04: error: ", 0), 0u)
+            << "chapter-04 " << args << " should say \"chapter-04: error: ...\" on stderr, it says: " << run.err;
+        EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1)
+            << "chapter-04 " << args << " should write one line on stderr, it writes: " << run.err;
+        EXPECT_FALSE(fs::exists(dir)) << "chapter-04 " << args << " refused its input but still made " << dir;
     }
 }

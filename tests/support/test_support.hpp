@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "test_print.hpp"  // the values the suites compare print as numbers and names
+#include "test_message.hpp"  // the words of a failure: fixed(), first_difference(), needs()
 #include "motor/image.hpp"
 #include "motor/metrics.hpp"
 
