@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Records the benchmark's last run for the report: copies OUT/results.csv and
-# OUT/runtime_vs_error.svg (written by `bench` and tools/plot_bench.sh) into DEST and writes
+# Records the benchmark's last run for the report: copies OUT/results.csv,
+# OUT/runtime_vs_error.svg and OUT/scaling.svg (written by `bench` and tools/plot_bench.sh),
+# and OUT/peer_table.md when the run timed llvmpipe, into DEST and writes
 # DEST/machine.txt (date, cores, CPU) beside them. `make report-results` runs it; `make report`
 # then shows these recorded files, so it needs no benchmark run.
 # Usage: record_results.sh OUT DEST COMMAND
@@ -8,7 +9,9 @@ set -euo pipefail
 out=$1
 dest=$2
 command=${3:-build/bin/bench}
-for f in results.csv runtime_vs_error.svg; do
+files=(results.csv runtime_vs_error.svg scaling.svg)
+[[ -f "$out/peer_table.md" ]] && files+=(peer_table.md)
+for f in "${files[@]}"; do
   [[ -f "$out/$f" ]] || { echo "record_results: $out/$f not found (run the benchmark first)" >&2; exit 1; }
 done
 mkdir -p "$dest"
@@ -18,14 +21,17 @@ cpu=$(lscpu 2>/dev/null | sed -n 's/^Model name: *//p' | head -n 1)
 tmp=$(mktemp "$dest/machine.XXXXXX")
 trap 'rm -f "$tmp" "$dest"/.record.*' EXIT
 {
-  echo "# Where and when docs/results/results.csv and runtime_vs_error.svg were measured."
+  echo "# Where and when docs/results/results.csv and its plots were measured."
   echo "# Written by \`make report-results\` (tools/record_results.sh); the results page shows it."
   echo "date=$(date -u -r "$out/results.csv" '+%Y-%m-%d %H:%M UTC')"
   echo "cores=$(nproc)"
   echo "cpu=${cpu:-unknown}"
   echo "command=$command"
+  # Others share the machine: its load averages (1, 5, 15 min) as the run ended.
+  echo "load=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)"
 } > "$tmp"
-for f in results.csv runtime_vs_error.svg; do
+rm -f "$dest/peer_table.md"  # a run without llvmpipe leaves no stale table behind
+for f in "${files[@]}"; do
   cp "$out/$f" "$dest/.record.$f"
   chmod 644 "$dest/.record.$f"
   mv "$dest/.record.$f" "$dest/$f"
@@ -33,4 +39,4 @@ done
 chmod 644 "$tmp"
 mv "$tmp" "$dest/machine.txt"
 trap - EXIT
-echo "record_results: $dest/results.csv, runtime_vs_error.svg, machine.txt ($(nproc) cores, ${cpu:-unknown})"
+echo "record_results: $dest/: ${files[*]}, machine.txt ($(nproc) cores, ${cpu:-unknown})"

@@ -157,8 +157,9 @@ struct Stage {
     const char* name;
     double motor::FastCounts::*ms;
 };
-const std::array stages = {Stage{"triangle", &motor::FastCounts::triangle_ms},
-                           Stage{"band", &motor::FastCounts::band_ms}};
+const std::array stages = {Stage{"vertex", &motor::FastCounts::vertex_ms}, Stage{"bin", &motor::FastCounts::bin_ms},
+                           Stage{"raster", &motor::FastCounts::raster_ms}, Stage{"shade", &motor::FastCounts::shade_ms},
+                           Stage{"resolve", &motor::FastCounts::resolve_ms}};
 
 /// What timing one variant measured: the frame time and, for the fast rows, each stage's.
 struct Measured {
@@ -399,8 +400,17 @@ std::string peer_table(const std::map<std::string, double>& measured, const std:
         "| mesh | size | llvmpipe 2 thr | Motor 2 thr | ratio | llvmpipe 1 thr | Motor 1 thr | ratio |\n"
         "|---|---|---|---|---|---|---|---|\n";
     bool any = false;
-    for (const Configuration& c : configs) {
-        if (c.scene_label.rfind("bench:", 0) != 0) continue;
+    // By mesh, then by size, as the table reads.
+    const std::vector<std::string> meshes = {"bench:bunny3k", "bench:bunny69k", "bench:bunny1m"};
+    const auto key = [&](const Configuration& c) {
+        const auto m = std::find(meshes.begin(), meshes.end(), c.scene_label);
+        return std::pair{m - meshes.begin(), static_cast<long long>(c.width) * c.height};
+    };
+    std::vector<Configuration> ordered;
+    for (const Configuration& c : configs)
+        if (std::find(meshes.begin(), meshes.end(), c.scene_label) != meshes.end()) ordered.push_back(c);
+    std::sort(ordered.begin(), ordered.end(), [&](const Configuration& a, const Configuration& b) { return key(a) < key(b); });
+    for (const Configuration& c : ordered) {
         const double p2 = at("llvmpipe-2t-cull", c), m2 = at("fast-2t", c);
         const double p1 = at("llvmpipe-1t-cull", c), m1 = at("fast-1t", c);
         if (p2 < 0 && p1 < 0) continue;
@@ -506,13 +516,13 @@ int main(int argc, char** argv) {
             configs.push_back({"bench:bunny1m", bench, m1m, 1920, 1080, 0, false});
             configs.push_back({"bench:bunny1m", bench, m1m, 3840, 2160, 0, false});
         }
+        // The report's scene (textured faces: where affine mapping shows), cameras 1 and 2.
+        configs.push_back({"report:camera1", report, "", 400, 400, 0, true});
+        configs.push_back({"report:camera2", report, "", 400, 400, 1, false});
         if (table_only) {
             std::erase_if(configs, [](const Configuration& c) { return c.scene_label.rfind("bench:", 0) != 0; });
             for (Configuration& c : configs) c.all_variants = false;
         }
-        // The report's scene (textured faces: where affine mapping shows), cameras 1 and 2.
-        configs.push_back({"report:camera1", report, "", 400, 400, 0, true});
-        configs.push_back({"report:camera2", report, "", 400, 400, 1, false});
         if (!scene_filter.empty())
             std::erase_if(configs, [&](const Configuration& c) {
                 const std::string label = c.scene_label + " " + std::to_string(c.width) + "x" + std::to_string(c.height);
