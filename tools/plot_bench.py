@@ -110,8 +110,13 @@ class LogAxis:
         pad = max(0.08 * (hi - lo), 0.15)
         self.lo, self.hi, self.a, self.b = lo - pad, hi + pad, a, b
 
+    log = True
+
     def __call__(self, v):
         return self.a + (math.log10(v) - self.lo) / (self.hi - self.lo) * (self.b - self.a)
+
+    def inside(self, v):
+        return self.lo <= math.log10(v) <= self.hi
 
     def ticks(self):
         """1-2-5 ticks inside the range, fewer when the range is wide."""
@@ -123,6 +128,33 @@ class LogAxis:
                 if self.lo <= math.log10(v) <= self.hi:
                     out.append(v)
         return out
+
+
+class LinearAxis:
+    """Maps a value onto [a, b] pixels on a linear scale from 0 to hi (padded): for a time
+    range narrow enough that a log axis would only crowd it."""
+
+    log = False
+
+    def __init__(self, hi, a, b):
+        self.hi, self.a, self.b = hi * 1.1, a, b
+        step = 10 ** math.floor(math.log10(self.hi / 5))
+        self.step = next(m * step for m in (1, 2, 5, 10) if self.hi / (m * step) <= 7)
+
+    def __call__(self, v):
+        return self.a + v / self.hi * (self.b - self.a)
+
+    def inside(self, v):
+        return 0 <= v <= self.hi
+
+    def ticks(self):
+        return [i * self.step for i in range(int(self.hi / self.step) + 1)]
+
+
+def time_axis(values, a, b):
+    """Log when the times span more than a factor of 5, else linear from 0."""
+    lo, hi = min(values), max(values)
+    return LogAxis(lo, hi, a, b) if hi > 5 * lo else LinearAxis(hi, a, b)
 
 
 def number(v):
@@ -211,12 +243,13 @@ FLOOR = 1e-3  # RMSE 0 (the reference itself, llvmpipe where it agrees) cannot g
 
 def pareto_panel(svg, rows, title, top):
     x0, y0, w, h = 70, top + 30, 430, 300
-    xaxis = LogAxis(min(r["ms"] for r in rows), max(r["ms"] for r in rows), x0, x0 + w)
+    xaxis = time_axis([r["ms"] for r in rows], x0, x0 + w)
     errs = [max(r["rmse"], FLOOR) for r in rows]
     yaxis = LogAxis(min(errs), max(errs), y0 + h, y0)
     yticks = [(v, number(v)) for v in yaxis.ticks() if v > FLOOR * 1.5]
     yticks.append((FLOOR, "0"))
-    frame(svg, x0, y0, w, h, xaxis, yaxis, "median frame time (ms, log)", "RMSE against the reference (log)",
+    frame(svg, x0, y0, w, h, xaxis, yaxis, "median frame time (ms" + (", log)" if xaxis.log else ")"),
+          "RMSE against the reference (log)",
           title, yticks=yticks)
     xy = [(xaxis(r["ms"]), yaxis(max(r["rmse"], FLOOR))) for r in rows]
     front = sorted((p, r) for p, r in zip(xy, rows) if r["kind"] == "front")
@@ -295,7 +328,7 @@ def scaling_panel(svg, series, x0, y0, w, h, xlabel, title, xticks):
     xaxis = LogAxis(min(xs), max(xs), x0, x0 + w)
     yaxis = LogAxis(min(ys), max(ys), y0 + h, y0)
     frame(svg, x0, y0, w, h, xaxis, yaxis, xlabel, "ms per frame (log)", title,
-          xticks=[(v, label) for v, label in xticks if xaxis.lo <= math.log10(v) <= xaxis.hi])
+          xticks=[(v, label) for v, label in xticks if xaxis.inside(v)])
     # Slope 1 through the lowest total's first point: a linear cost runs parallel to it.
     base = min((pts[0] for pts, *_ in series if pts), key=lambda p: p[1])
     span = max(xs) / base[0]
