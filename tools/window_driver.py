@@ -140,6 +140,7 @@ class XServer:
         return env
 
 
+SHOT_LINE = re.compile(r'^screenshot (\d+): (.+)$')
 FRAME_LINE = re.compile(r'^frame (\d+): keys "([^"]*)", (\d+)x(\d+), .* (render|reshade) ([0-9.]+) ms$')
 
 
@@ -209,6 +210,24 @@ class Window:
 
     def key(self, name):
         self.xdotool("key", name)
+
+    def drag(self, start, by, steps=3):
+        """Drags with the left button from `start` (x, y in the window) by `by` (dx, dy)
+        pixels, through `steps` motions, all in one xdotool run."""
+        (x, y), (dx, dy) = start, by
+        args = ["mousemove", "--window", self.id, str(x), str(y), "mousedown", "1"]
+        for i in range(1, steps + 1):
+            args += ["mousemove", "--window", self.id, str(x + dx * i // steps), str(y + dy * i // steps)]
+        self.xdotool(*args, "mouseup", "1")
+
+    def wheel(self, notches):
+        """Turns the wheel `notches` away from the user (X button 4), or towards (5) when negative."""
+        if notches:
+            self.xdotool("click", "--repeat", str(abs(notches)), "4" if notches > 0 else "5")
+
+    def screenshots_saved(self):
+        """The screenshot lines printed so far (P): (number, path)."""
+        return [(int(m[1]), m[2]) for m in (SHOT_LINE.match(line) for line in self._read(self.out_path).splitlines()) if m]
 
     def resize(self, width, height):
         self.xdotool("windowsize", self.id, str(width), str(height))

@@ -241,10 +241,16 @@ int main(int argc, char** argv) {
         if (window) {
             // The same scene, options and keys as one image, then the keys live (window.hpp).
             if (!chapter08::window_available()) throw motor::Error("", "--window: built without SDL2");
+            // The keys are played on the controls, not into the scene, so that 1, 2 and 3 bring
+            // back the file's camera after a drag given in --keys.
+            Request options_only = r;
+            options_only.keys.clear();
             motor::View view;
-            motor::Scene scene = prepare(r, assets, view);
+            motor::Scene scene = prepare(options_only, assets, view);
             motor::Controls controls = motor::initial_controls(scene);
             controls.view = view;
+            motor::play_controls(controls, r.keys, scene);
+            window_options.screenshots = out;
             chapter08::run_window(scene, controls, window_options);
             return;
         }

@@ -19,7 +19,10 @@ void run_window(motor::Scene&, motor::Controls, const WindowOptions&) {
 #else
 
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <SDL.h>
@@ -27,6 +30,7 @@ void run_window(motor::Scene&, motor::Controls, const WindowOptions&) {
 #include "motor/enum_names.hpp"
 #include "motor/framebuffer.hpp"
 #include "motor/image.hpp"
+#include "motor/output.hpp"
 #include "motor/overlay.hpp"
 #include "motor/render.hpp"
 #include "frame_renderer.hpp"
@@ -76,11 +80,18 @@ using WindowPtr = std::unique_ptr<SDL_Window, WindowDeleter>;
 using RendererPtr = std::unique_ptr<SDL_Renderer, RendererDeleter>;
 using TexturePtr = std::unique_ptr<SDL_Texture, TextureDeleter>;
 
-/// The character a key stands for among the controls, or 0. Q and Esc are both 'Q'.
+/// The character a key stands for among the controls, or 0. Q and Esc are both 'Q'; '='
+/// (where '+' is, unshifted) and the keypad's + and - are the wheel's '+' and '-'.
 char control_key(const SDL_Keysym& key) {
     switch (key.sym) {
         case SDLK_ESCAPE:
             return 'Q';
+        case SDLK_EQUALS:
+        case SDLK_PLUS:
+        case SDLK_KP_PLUS:
+            return '+';
+        case SDLK_KP_MINUS:
+            return '-';
         case SDLK_KP_1:
             return '1';
         case SDLK_KP_2:
@@ -96,7 +107,7 @@ char control_key(const SDL_Keysym& key) {
 /// the camera already looking, say).
 bool same(const motor::Controls& a, const motor::Controls& b) {
     return a.view.camera == b.view.camera && a.view.turn_y == b.view.turn_y && a.view.blue_on == b.view.blue_on &&
-           a.material == b.material && a.shading == b.shading && a.interpolation == b.interpolation;
+           a.orbit == b.orbit && a.material == b.material && a.shading == b.shading && a.interpolation == b.interpolation;
 }
 
 /// How much of the picture has to be made again, least first.
@@ -113,6 +124,7 @@ struct Pending {
     bool show = false;       ///< present the texture again
     bool resized = false;    ///< the window's size changed
     bool quit = false;       ///< Q, Esc, or the window closed
+    bool screenshot = false; ///< P: write the frame once it is drawn
     /// Raises the work to at least `w`.
     void need(Work w) {
         if (w > work) work = w;
@@ -120,12 +132,21 @@ struct Pending {
     }
 };
 
+/// A drag of the left button: where it went down and the orbit then. Measured from there,
+/// so that the window and `--keys "(dx,dy)"` agree whatever the motion events in between.
+struct Drag {
+    int x0 = 0, y0 = 0;  ///< where the drag started, window coordinates
+    motor::Orbit start;  ///< the orbit when it started
+    int dx = 0, dy = 0;  ///< how far it has gone so far
+};
+
 /// The window, its texture and the frame behind them.
 class Viewer {
 public:
     Viewer(motor::Scene& scene, motor::Controls controls, const WindowOptions& options)
         : scene_(scene), controls_(controls), options_(options), drawer_(scene) {
-        const std::string title = "Motor chapter 08: " + scene.file + " (1 2 3 R B M S T, Q quits)";
+        const std::string title =
+            "Motor chapter 08: " + scene.file + " (1 2 3 R B M S T, drag orbits, wheel zooms, P screenshot, Q quits)";
         window_.reset(SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED,
                                        scene.width, scene.height, SDL_WINDOW_RESIZABLE));
         if (!window_) sdl_failed("cannot create the window");
@@ -146,6 +167,7 @@ public:
             if (p.resized && fit_to_window()) p.need(Work::rasterise);
             if (p.work != Work::none) draw(p.work);
             if (p.show) present();
+            if (p.screenshot) save_screenshot();
             p = Pending{};
             SDL_Event event;
             // Block until something happens, then take everything that is queued, so that a
@@ -188,7 +210,7 @@ private:
                           reshade ? "re-shaded, not rasterised" : "rasterised");
             frame_line_ = line;
             // One line a frame: what a test (tests/gui) waits for, and what a user can follow.
-            std::printf("frame %d: keys \"%s\", %dx%d, camera %d, %s, %s %.2f ms\n", frames_, keys_.c_str(),
+            std::printf("frame %d: keys \"%s\", %dx%d, camera %d, %s, %s %.2f ms\n", frames_, keys_so_far().c_str(),
                         frame_.width, frame_.height, controls_.view.camera + 1,
                         std::string(motor::enum_name(controls_.shading)).c_str(), reshade ? "reshade" : "render",
                         stats.times.total_ms);
@@ -200,6 +222,34 @@ private:
                                 image.width >= 800 ? 2 : 1);
         if (SDL_UpdateTexture(texture_.get(), nullptr, image.pixels.data(), image.width * 3) != 0)
             sdl_failed("updating the texture");
+        shown_ = std::move(image);
+    }
+
+    /// P: the frame on the screen, overlay and all, to the next free screenshot_NNN.png
+    /// (write_png writes a temporary file and renames it, so nobody sees half a PNG).
+    void save_screenshot() {
+        std::filesystem::path folder = options_.screenshots.empty() ? "." : options_.screenshots;
+        if (motor::has_png_extension(folder.string())) folder = folder.parent_path();
+        try {
+            std::filesystem::path path;
+            do {
+                char name[32];
+                std::snprintf(name, sizeof name, "screenshot_%03d.png", ++shots_);
+                path = folder / name;
+            } while (std::filesystem::exists(path));
+            motor::write_png(shown_, path);
+            std::printf("screenshot %d: %s\n", shots_, path.string().c_str());
+            std::fflush(stdout);
+            status_ = "\nsaved ";
+            status_ += path.string();
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "chapter-08: P: %s\n", e.what());
+            status_ = std::string("\nP: ") + e.what();
+        }
+        if (options_.overlay) {
+            draw(Work::overlay);
+            present();
+        }
     }
 
     void present() {
@@ -208,22 +258,68 @@ private:
         SDL_RenderPresent(renderer_.get());
     }
 
+    /// The controls pressed so far as `--keys` would spell them, the drag under way included.
+    std::string keys_so_far() const {
+        return drag_ && (drag_->dx != 0 || drag_->dy != 0) ? keys_ + motor::drag_keys(drag_->dx, drag_->dy) : keys_;
+    }
+
+    /// The drag reaches (x, y): the orbit is the one where it started, dragged so far.
+    void drag_to(int x, int y, Pending& p) {
+        drag_->dx = x - drag_->x0;
+        drag_->dy = y - drag_->y0;
+        const motor::Orbit before = controls_.orbit;
+        controls_.orbit = motor::dragged(drag_->start, drag_->dx, drag_->dy);
+        if (!(controls_.orbit == before)) p.need(Work::rasterise);
+    }
+
+    /// Writes the drag so far into the keys and starts it again from where it is, so that a
+    /// key pressed while dragging (1 resets the orbit) comes after it in `--keys` too.
+    void settle_drag() {
+        if (!drag_) return;
+        if (drag_->dx != 0 || drag_->dy != 0) keys_ += motor::drag_keys(drag_->dx, drag_->dy);
+        drag_ = Drag{drag_->x0 + drag_->dx, drag_->y0 + drag_->dy, controls_.orbit, 0, 0};
+    }
+
     void handle(const SDL_Event& event, Pending& p) {
         if (event.type == SDL_QUIT) p.quit = true;
         if (event.type == SDL_WINDOWEVENT) {
             if (event.window.event == SDL_WINDOWEVENT_SIZE_CHANGED) p.resized = p.show = true;
             if (event.window.event == SDL_WINDOWEVENT_EXPOSED) p.show = true;
         }
+        if (event.type == SDL_MOUSEBUTTONDOWN && event.button.button == SDL_BUTTON_LEFT)
+            drag_ = Drag{event.button.x, event.button.y, controls_.orbit, 0, 0};
+        if (event.type == SDL_MOUSEMOTION && drag_) drag_to(event.motion.x, event.motion.y, p);
+        if (event.type == SDL_MOUSEBUTTONUP && event.button.button == SDL_BUTTON_LEFT && drag_) {
+            drag_to(event.button.x, event.button.y, p);
+            settle_drag();
+            drag_.reset();
+        }
+        if (event.type == SDL_MOUSEWHEEL) {
+            // One notch a step; the wheel pushed away from the user (y > 0) goes nearer.
+            const int notches = event.wheel.direction == SDL_MOUSEWHEEL_FLIPPED ? -event.wheel.y : event.wheel.y;
+            for (int i = 0; i < std::abs(notches); ++i) control(notches > 0 ? '+' : '-', p);
+        }
         if (event.type != SDL_KEYDOWN) return;
         const char key = control_key(event.key.keysym);
-        // Held down, only R repeats (a turning bunny); B or S repeating would flicker.
-        if (key == 0 || (event.key.repeat && key != 'r')) return;
+        // Held down, only R and the zoom repeat (a turning bunny); B or S repeating would flicker.
+        if (key == 0 || (event.key.repeat && key != 'r' && key != '+' && key != '-')) return;
+        if (key == 'p' || key == 'P') {
+            p.screenshot = true;  // once the events before it are drawn: the frame then on the screen
+            return;
+        }
+        control(key, p);
+    }
+
+    /// One control key (or wheel notch): into the state, the keys and the work to do.
+    void control(char key, Pending& p) {
+        settle_drag();
         try {
             const motor::Controls before = controls_;
             const motor::KeyEffect effect = motor::press_control(controls_, key, scene_);
             if (effect == motor::KeyEffect::quit) p.quit = true;
             if (effect == motor::KeyEffect::none || effect == motor::KeyEffect::quit) return;
             keys_ += static_cast<char>(key >= 'a' && key <= 'z' ? key - 'a' + 'A' : key);
+            if (drag_) drag_->start = controls_.orbit;  // the drag goes on from the key's orbit
             if (!status_.empty()) p.need(Work::overlay);  // the last key's error goes
             status_.clear();
             if (same(before, controls_)) return;  // nothing to draw again
@@ -244,10 +340,13 @@ private:
     TexturePtr texture_;
     motor::Framebuffer frame_;
     FrameRenderer drawer_;  ///< the fast renderer where there is one: it keeps the last frame for reshade()
+    motor::Image shown_;  ///< what the texture holds: the frame with its overlay, for P  ///< the fast renderer where there is one: it keeps the last frame for reshade()
     int frames_ = 0;
     std::string frame_line_;  ///< the last frame's time, for the overlay
     std::string keys_;    ///< the controls pressed so far, as `--keys` would spell them
-    std::string status_;  ///< the last key's error, shown in the overlay
+    std::string status_;  ///< the last key's error or screenshot, shown in the overlay
+    std::optional<Drag> drag_;  ///< the left button's drag, while it is down
+    int shots_ = 0;             ///< the number of the last screenshot's name
 };
 
 }  // namespace

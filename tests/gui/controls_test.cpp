@@ -1,7 +1,11 @@
 // The window's keys and overlay without a window (controls.hpp, overlay.hpp): what the
 // screenshot test (window_test.py) relies on, checked where no X server is needed.
 
+#include <cmath>
 #include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include "motor/controls.hpp"
 #include "motor/error.hpp"
@@ -9,6 +13,7 @@
 #include "motor/overlay.hpp"
 #include "motor/render.hpp"
 #include "motor/scene.hpp"
+#include "motor/transform.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -19,6 +24,17 @@ motor::Image draw(const motor::Scene& scene, int camera) {
     motor::Framebuffer frame(96, 96);  // small: the comparisons are exact, the size is not the point
     motor::render(scene, camera, motor::render_options(scene), frame);
     return frame.to_image();
+}
+
+/// The camera that looks, after the controls are put into the scene.
+glm::mat4 looking(motor::Scene& scene, const motor::Controls& c) {
+    motor::apply_controls(scene, c);
+    return scene.cameras[static_cast<std::size_t>(c.view.camera)].world_to_camera;
+}
+
+/// Where a camera matrix puts a world point.
+glm::vec3 seen(const glm::mat4& world_to_camera, const glm::vec3& p) {
+    return glm::vec3(world_to_camera * glm::vec4(p, 1.0f));
 }
 
 std::string error_of(motor::Controls& controls, const std::string& keys, const motor::Scene& scene) {
@@ -96,9 +112,9 @@ TEST(Controls, BadKeysAreNamedWithTheirPlaceInTheWholeSequence) {
     motor::Scene scene = report_scene();
     motor::Controls c = motor::initial_controls(scene);
     EXPECT_EQ(error_of(c, "MS2X", scene),
-              "key 4 of \"MS2X\": unknown key 'X' (the keys are 1, 2, 3, R, B, M, S and T)");
+              "key 4 of \"MS2X\": unknown key 'X' (the keys are 1, 2, 3, R, B, M, S, T, + and -, and (dx,dy) for a drag)");
     EXPECT_EQ(error_of(c, "Rq", scene),
-              "key 2 of \"Rq\": unknown key 'q' (the keys are 1, 2, 3, R, B, M, S and T)");
+              "key 2 of \"Rq\": unknown key 'q' (the keys are 1, 2, 3, R, B, M, S, T, + and -, and (dx,dy) for a drag)");
     scene.cameras.resize(1);
     EXPECT_EQ(error_of(c, "TR2", scene),
               scene.file + ": key 3 of \"TR2\": the scene has no camera 2 (it has 1)");
@@ -148,4 +164,130 @@ TEST(Overlay, DrawsOnlyInsideItsBoxWhiteTextOnADarkenedGround) {
     const motor::OverlayBox clipped = motor::draw_overlay(tiny, "a long line of text");
     EXPECT_EQ(clipped.x1, 10);
     EXPECT_EQ(clipped.y1, 5);
+}
+
+TEST(Orbit, ADragOfNPixelsTurnsByHalfADegreeEachAndTheElevationStopsAtNinety) {
+    motor::test::points(1);
+    const motor::Orbit o = motor::dragged({}, 40, -10);
+    EXPECT_EQ(o.azimuth, 40 * motor::orbit_degrees_per_pixel);
+    EXPECT_EQ(o.azimuth, 20.0f);
+    EXPECT_EQ(o.elevation, -5.0f);
+    EXPECT_EQ(o.zoom, 0);
+    EXPECT_EQ(motor::dragged(o, -40, 10), motor::Orbit{});  // back where the button went down
+    EXPECT_EQ(motor::dragged({}, 0, 179).elevation, 89.5f);
+    EXPECT_EQ(motor::dragged({}, 0, 181).elevation, 90.0f);
+    EXPECT_EQ(motor::dragged({}, 0, -5000).elevation, -90.0f);
+    EXPECT_EQ(motor::dragged({}, 1000, 0).azimuth, 500.0f);  // the azimuth goes round and round
+
+    // --keys spells a drag (dx,dy); two drags add up.
+    const motor::Scene scene = report_scene();
+    motor::Controls c = motor::initial_controls(scene);
+    EXPECT_EQ(motor::drag_keys(40, -10), "(40,-10)");
+    motor::play_controls(c, "(40,-10)R" + motor::drag_keys(40, -10), scene);
+    EXPECT_EQ(c.orbit.azimuth, 40.0f);
+    EXPECT_EQ(c.orbit.elevation, -10.0f);
+    EXPECT_EQ(c.view.turn_y, 30.0f);
+}
+
+TEST(Orbit, TheEyeTurnsAboutTheVerticalAndTiltsAboutTheCentreAtItsDistance) {
+    motor::test::points(2);
+    motor::Scene scene = report_scene();
+    motor::Controls c = motor::initial_controls(scene);
+    const glm::vec3 centre = c.centre;
+    EXPECT_EQ(centre, motor::meshes_centre(scene));
+    const glm::mat4 loaded = c.loaded_cameras[0];
+    const glm::vec3 eye0(glm::inverse(loaded) * glm::vec4(0, 0, 0, 1));
+
+    // 180 pixels right: 90°. The meshes turn +90° about the vertical through the centre, so
+    // the eye goes round it by −90°, at the same height and distance.
+    motor::play_controls(c, "(180,0)", scene);
+    const glm::mat4 turned = looking(scene, c);
+    const glm::vec3 eye(glm::inverse(turned) * glm::vec4(0, 0, 0, 1));
+    const glm::vec3 expected = centre + glm::vec3(motor::rotation_y(-90.0f) * glm::vec4(eye0 - centre, 0.0f));
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(eye[i], expected[i], 1e-5f) << "axis " << i;
+    // The centre stays where the camera saw it: an orbit about it.
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(seen(turned, centre)[i], seen(loaded, centre)[i], 1e-5f);
+
+    // Then 60 pixels down: 30° of elevation. Camera 1 looked level (along −z); now it looks
+    // 30° down, still at the centre as before.
+    motor::play_controls(c, "(0,60)", scene);
+    const glm::mat4 tilted = looking(scene, c);
+    const glm::vec3 forward = -glm::vec3(tilted[0][2], tilted[1][2], tilted[2][2]);  // −(third row)
+    EXPECT_NEAR(forward.y, -std::sin(glm::radians(30.0f)), 1e-6f);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(seen(tilted, centre)[i], seen(loaded, centre)[i], 1e-5f);
+}
+
+TEST(Orbit, EachNotchIsAQuarterOfAHalvingOfTheDistanceUntilTheClamps) {
+    motor::test::points(2);
+    motor::Scene scene = report_scene();
+    motor::Controls c = motor::initial_controls(scene);
+    const float d0 = glm::length(seen(c.loaded_cameras[0], c.centre));
+    ASSERT_GT(d0, 1.0f);
+    EXPECT_EQ(motor::zoom_factor(4), 0.5f);
+    EXPECT_EQ(motor::zoom_factor(-12), 8.0f);
+    for (int k = 1; k <= 16; ++k) {
+        EXPECT_EQ(motor::press_control(c, '+', scene), motor::KeyEffect::redraw);
+        const int notches = std::min(k, motor::max_zoom_notches);
+        EXPECT_EQ(c.orbit.zoom, notches);
+        const glm::mat4 w = looking(scene, c);
+        EXPECT_NEAR(glm::length(seen(w, c.centre)), d0 * std::exp2(-notches / 4.0f), 1e-5f * d0) << k << " notches";
+        // Along the same line of sight: the centre stays at the same pixel, only nearer.
+        const glm::vec3 along = glm::normalize(seen(w, c.centre)), before = glm::normalize(seen(c.loaded_cameras[0], c.centre));
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(along[i], before[i], 1e-5f);
+    }
+    EXPECT_NEAR(glm::length(seen(looking(scene, c), c.centre)), d0 / 8.0f, 1e-5f * d0);  // never the centre itself
+    for (int k = 0; k < 30; ++k) motor::play_controls(c, "-", scene);
+    EXPECT_EQ(c.orbit.zoom, -motor::max_zoom_notches);
+    EXPECT_NEAR(glm::length(seen(looking(scene, c), c.centre)), 8.0f * d0, 1e-5f * d0);  // nor infinity
+}
+
+TEST(Orbit, CameraKeysResetItAndApplyingTwiceChangesNothing) {
+    motor::test::points(2);
+    motor::Scene scene = report_scene();
+    motor::Controls c = motor::initial_controls(scene);
+    const std::vector<glm::mat4> loaded = c.loaded_cameras;
+    motor::play_controls(c, "(40,-10)++", scene);
+    const glm::mat4 once = looking(scene, c);
+    EXPECT_NE(once, loaded[0]);
+    EXPECT_EQ(looking(scene, c), once);  // from the loaded camera each time, not piled up
+    EXPECT_EQ(scene.cameras[1].world_to_camera, loaded[1]);  // only the one looking is orbited
+
+    // 2 looks through camera 2 as the file has it, and 1 then through camera 1 again.
+    EXPECT_EQ(motor::press_control(c, '2', scene), motor::KeyEffect::redraw);
+    EXPECT_EQ(c.orbit, motor::Orbit{});
+    EXPECT_EQ(looking(scene, c), loaded[1]);
+    EXPECT_EQ(scene.cameras[0].world_to_camera, loaded[0]);
+    motor::play_controls(c, "(10,0)1", scene);  // even the camera already looking resets
+    EXPECT_EQ(c.orbit, motor::Orbit{});
+    EXPECT_EQ(looking(scene, c), loaded[0]);
+
+    // The picture: a drag there and back draws the file's view bit for bit; a drag changes it.
+    const motor::Scene plain = report_scene();
+    motor::play_controls(c, "(10,0)(-10,0)", scene);
+    motor::apply_controls(scene, c);
+    EXPECT_TRUE(draw(scene, 0).pixels == draw(plain, 0).pixels);
+    motor::play_controls(c, "(10,0)", scene);
+    motor::apply_controls(scene, c);
+    EXPECT_FALSE(draw(scene, 0).pixels == draw(plain, 0).pixels);
+
+    // The overlay says where the orbit is and lists the mouse's controls and P.
+    const std::string text = motor::describe_controls(scene, c, "");
+    EXPECT_NE(text.find("orbit: azimuth 5 deg, elevation 0 deg, distance x1"), std::string::npos) << text;
+    EXPECT_NE(text.find("P screenshot"), std::string::npos) << text;
+    EXPECT_NE(text.find("drag orbits, wheel (or + -) zooms"), std::string::npos) << text;
+}
+
+TEST(Orbit, BadDragsAreNamedWithTheirPlace) {
+    motor::test::points(1);
+    const motor::Scene scene = report_scene();
+    motor::Controls c = motor::initial_controls(scene);
+    const std::string rule = ": a drag is (dx,dy) in whole pixels within ±1000000, as (40,-10); got ";
+    EXPECT_EQ(error_of(c, "R(40)", scene), "key 2 of \"R(40)\"" + rule + "\"(40)\"");
+    EXPECT_EQ(error_of(c, "(4a,1)", scene), "key 1 of \"(4a,1)\"" + rule + "\"(4a,1)\"");
+    EXPECT_EQ(error_of(c, "1(1,2", scene), "key 2 of \"1(1,2\"" + rule + "\"(1,2\"");
+    EXPECT_EQ(error_of(c, "(+1,2)", scene), "key 1 of \"(+1,2)\"" + rule + "\"(+1,2)\"");
+    EXPECT_EQ(error_of(c, "(1,2000000)", scene), "key 1 of \"(1,2000000)\"" + rule + "\"(1,2000000)\"");
+    EXPECT_EQ(error_of(c, "(1,2,3)", scene), "key 1 of \"(1,2,3)\"" + rule + "\"(1,2,3)\"");
+    EXPECT_EQ(error_of(c, "(1,2))", scene),
+              "key 6 of \"(1,2))\": unknown key ')' (the keys are 1, 2, 3, R, B, M, S, T, + and -, and (dx,dy) for a drag)");
 }

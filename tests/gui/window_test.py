@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """The window of chapter 08 tested as a user would (label gui, tests/gui/README.md).
 
-On a private Xvfb it starts `chapter-08 --window --overlay off`, presses keys with xdotool,
-and after each key takes a screenshot of the window with ImageMagick's `import` and compares
-it with what `chapter-08 --keys SEQ --size WxH` writes for the keys pressed so far. One
-resize in the middle checks that the window renders at its new size.
+On a private Xvfb it starts `chapter-08 --window --overlay off`, presses keys, drags with the
+left button and turns the wheel with xdotool, and after each step takes a screenshot of the
+window with ImageMagick's `import` and compares it with what `chapter-08 --keys SEQ --size WxH`
+writes for the controls so far (a drag is spelt "(dx,dy)", a wheel notch "+" or "-"). One
+resize in the middle checks that the window renders at its new size; P twice checks that the
+screenshot it writes is the frame shown, under the next free numbered name.
 
 Tolerance: at most 0.05% of the pixels may differ, by any amount (0 are expected: the
 window's render_fast() equals the offline render() bit for bit and the screenshot is the
@@ -13,7 +15,8 @@ edge-on front face, which would flip single pixels).
 
 Also checked: B re-shades (the frame line says "reshade") instead of rasterising; each key
 makes exactly one frame, a key that is not a control (X) or that changes nothing (3 when
-camera 3 already looks) makes none; Esc quits with status 0.
+camera 3 already looks) makes none, P makes none; a camera key after a drag draws again (it
+resets the orbit, even for the camera already looking); Esc quits with status 0.
 
 Exit status: 0 passed, 1 failed, 77 skipped (no Xvfb, xdotool or ImageMagick, no X server,
 or chapter-08 built without SDL2). Hard limit: 90 s; every wait polls with a deadline.
@@ -39,13 +42,49 @@ HARD_LIMIT_S = 90
 # control; B twice (off and on again), S three times (a full cycle), T twice. Two presses
 # must draw nothing, which the next step checks (it must be the one frame after the last):
 # "none", a key that is no control, and "same", a key that changes nothing (the camera
-# already looking), which --keys then plays too.
+# already looking), which --keys then plays too. The mouse: "drag" (dx, dy) pixels with the
+# left button from DRAG_FROM, in DRAG_MOTIONS steps; "wheel" notches (positive: away from the
+# user, nearer); the second drag goes past the elevation's clamp, the wheel past the zoom's
+# is covered offline (controls_test.cpp). "shot": P, whose PNG must equal the frame shown.
 STEPS = [
     ("key", "2"), ("key", "r"), ("key", "b"), ("none", "x"), ("key", "m"), ("key", "s"), ("key", "t"),
     ("key", "3"), ("same", "3"), ("key", "b"), ("key", "s"),
     ("resize", (480, 320)),
     ("key", "1"), ("key", "r"), ("key", "s"), ("key", "t"), ("key", "m"),
+    ("drag", (60, -20)), ("wheel", 3), ("shot", None), ("drag", (-30, 200)), ("wheel", -2),
+    ("key", "b"), ("key", "plus"), ("key", "1"), ("key", "minus"), ("shot", None),
 ]
+DRAG_FROM = {(60, -20): (240, 160), (-30, 200): (240, 60)}
+DRAG_MOTIONS = 3
+# The keys' characters in --keys, where xdotool's name is not the character.
+KEY_CHARS = {"plus": "+", "minus": "-"}
+# A file already there where the first screenshot would go: P must take the next free name.
+TAKEN_SHOT = "screenshot_001.png"
+
+
+def spelt(what, arg):
+    """What a step adds to --keys."""
+    if what in ("key", "same"):
+        return KEY_CHARS.get(arg, arg.upper())
+    if what == "drag":
+        return "(%d,%d)" % arg
+    if what == "wheel":
+        return ("+" if arg > 0 else "-") * abs(arg)
+    return ""
+
+
+def frames_allowed(actions):
+    """How many frames the step's last action may make, fewest first."""
+    if not actions:
+        return 1, 1
+    what, arg = actions[-1]
+    if what == "drag":
+        return 1, DRAG_MOTIONS
+    if what == "wheel":
+        return 1, abs(arg)
+    if what == "shot":
+        return 0, 0
+    return 1, 1
 
 
 def offline(program, keys, size, path, assets):
@@ -66,15 +105,38 @@ def plan():
     steps = [("start", [], "", size)]
     for what, arg in STEPS:
         actions.append((what, arg))
-        if what in ("key", "same"):
-            keys += arg.upper()
+        keys += spelt(what, arg)
         if what == "resize":
             size = arg
-        if what in ("key", "resize"):
-            label = " then ".join("%s %s" % (w, a if w != "resize" else "%dx%d" % a) for w, a in actions)
+        if what not in ("none", "same"):
+            label = " then ".join(w if a is None else "%s %s" % (w, "%dx%d" % a if w == "resize" else
+                                                                 "%d,%d" % a if w == "drag" else a)
+                                  for w, a in actions)
             steps.append((label, actions, keys, size))
             actions = []
     return steps
+
+
+def check_screenshot(n, saved, shown, expected, folder):
+    """P's file: the next free numbered name in the --out folder, whole, and the frame shown."""
+    problems = []
+    number, path = saved
+    taken = int(TAKEN_SHOT[len("screenshot_"):-len(".png")])
+    want = os.path.join(folder, "screenshot_%03d.png" % number)
+    if number <= taken or path != want:
+        problems.append("step %d: screenshot %d written to %s, expected a number above %d and %s"
+                        % (n, number, path, taken, want))
+    leftovers = [f for f in os.listdir(folder) if not f.endswith(".png")]
+    if leftovers:
+        problems.append("step %d: the screenshot folder holds %s (a write that was not atomic?)" % (n, leftovers))
+    image = wd.read_png(path)
+    for what, other in (("the window's screenshot", shown), ("the offline image", expected)):
+        differing, largest = wd.difference(image, other)
+        print("step %2d screenshot %s: %d pixels differ from %s" % (n, os.path.basename(path), differing, what))
+        if differing:
+            problems.append("step %d: %s differs from %s in %d pixels (largest by %d)"
+                            % (n, path, what, differing, largest))
+    return problems
 
 
 def run(program, work, assets):
@@ -87,17 +149,31 @@ def run(program, work, assets):
         pool = concurrent.futures.ThreadPoolExecutor(max_workers=2)
         expected_images = [pool.submit(offline, program, keys, size, os.path.join(work, "offline_%02d.png" % n), assets)
                            for n, (_, _, keys, size) in enumerate(plan())]
-        args = ["--overlay", "off"] + (["--assets", assets] if assets else [])
+        shots = os.path.join(work, "shots")
+        os.makedirs(shots)
+        with open(os.path.join(shots, TAKEN_SHOT), "wb"):
+            pass
+        args = ["--overlay", "off", "--out", shots] + (["--assets", assets] if assets else [])
         win = wd.Window(x, program, args, workdir=work)
         try:
             win.wait_shown()
-            frames_before = 0
+            frames_before = shots_taken = 0
             for n, (label, actions, keys, size) in enumerate(plan()):
                 for what, arg in actions:
                     if what == "resize":
                         win.resize(*arg)
+                    elif what == "drag":
+                        win.drag(DRAG_FROM[arg], arg, DRAG_MOTIONS)
+                    elif what == "wheel":
+                        win.wheel(arg)
+                    elif what == "shot":
+                        win.key("p")
                     else:
                         win.key(arg)
+                saved = None
+                if actions and actions[-1][0] == "shot":
+                    saved = wd.poll("the screenshot line", lambda: win.screenshots_saved()[shots_taken:], 10.0)[0]
+                    shots_taken += 1
                 frame = win.wait_frame(keys, size)
                 made, frames_before = frame[0] - frames_before, frame[0]
                 expected = expected_images[n].result()
@@ -125,8 +201,11 @@ def run(program, work, assets):
                                     % (n, label, differing, keys, size[0], size[1], largest, n, n))
                 if actions == [("key", "b")] and frame[4] != "reshade":
                     failures.append("step %d: B rasterised again instead of re-shading" % n)
-                if n > 0 and actions[-1][0] == "key" and made != 1:
-                    failures.append("step %d (%s): %d frames instead of 1" % (n, label, made))
+                fewest, most = frames_allowed(actions)
+                if n > 0 and not fewest <= made <= most:
+                    failures.append("step %d (%s): %d frames, not %d to %d" % (n, label, made, fewest, most))
+                if saved:
+                    failures += check_screenshot(n, saved, shot[0], expected, shots)
             status = win.close("Escape")
             if status != 0:
                 failures.append("Esc: chapter-08 did not exit cleanly (status %s)" % status)
