@@ -15,6 +15,12 @@ follows the closing parenthesis. The rule:
   `<< row_text(r)`). `<< i` alone, `<< ""` are bare.
 - EXPECT_NO_FATAL_FAILURE / ASSERT_NO_FATAL_FAILURE(helper(...)) need none: the failure a
   student reads first is the helper's own assertion, which this rule checks where it is.
+- EXPECT_TRUE / ASSERT_TRUE(check(...)) needs none when `check` returns a
+  testing::AssertionResult (declared `::testing::AssertionResult check(` or a lambda
+  `-> ::testing::AssertionResult`, in the same file or in tests/support): its failure's words
+  are the explanation, and grade.py shows them first ("Actual: false (<the words>)"). The
+  check's own `AssertionFailure()` must then stream words: it is held to the rule as an
+  assertion is.
 - A helper's assertion that streams the message its caller passed in (`<< what`) passes as
   any named message does: the words are at the call site, where a reviewer sees them.
 - A SCOPED_TRACE does not stand in for a message. GoogleTest prints the trace after its own
@@ -39,9 +45,9 @@ import sys
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 # Chapters whose suites still have bare assertions; they are reported, not failed.
-UNFINISHED = {"01", "02", "03", "05", "06", "07", "08"}
+UNFINISHED = {"01", "05", "06", "07", "08"}
 
-ASSERTION = re.compile(r"\b(EXPECT_[A-Z0-9_]+|ASSERT_[A-Z0-9_]+|ADD_FAILURE|GTEST_FAIL|FAIL)\s*\(")
+ASSERTION = re.compile(r"\b(EXPECT_[A-Z0-9_]+|ASSERT_[A-Z0-9_]+|ADD_FAILURE|GTEST_FAIL|FAIL|AssertionFailure)\s*\(")
 NEEDS_NO_MESSAGE = {"EXPECT_NO_FATAL_FAILURE", "ASSERT_NO_FATAL_FAILURE"}
 # Macros of GoogleTest's that take a message but are not assertions of a test's subject.
 NOT_ASSERTIONS = {"ASSERT_DEATH_IF_SUPPORTED", "EXPECT_DEATH_IF_SUPPORTED"}
@@ -137,10 +143,28 @@ def says_something(message, literals):
     return any(len(name) > 2 and name not in {"std", "endl"} for name in names)
 
 
-def assertions(path):
-    """[(line, macro, message or None)] for every assertion in the file at `path`."""
+CHECK_DECLARED = re.compile(r"AssertionResult\s+(\w+)\s*\(|\b(\w+)\s*=\s*\[[^\]]*\]\s*\([^)]*\)\s*->\s*"
+                            r"(?:::)?testing::AssertionResult")
+
+
+def checks_declared(code):
+    """The names of the functions and lambdas in `code` that return testing::AssertionResult."""
+    return {a or b for a, b in CHECK_DECLARED.findall(code)}
+
+
+def is_check_call(argument, checks):
+    """Whether `argument`, an EXPECT_TRUE's, is one call of a check: `name(...)` (or
+    `ns::name(...)`) and nothing else."""
+    m = re.fullmatch(r"\s*(?:[\w:]+::)?(\w+)\s*(\(.*\))\s*", argument, re.S)
+    return bool(m) and m.group(1) in checks and closing(m.group(2), 0) == len(m.group(2))
+
+
+def assertions(path, shared_checks=frozenset()):
+    """[(line, macro, message or None, ok)] for every assertion in the file at `path`;
+    `shared_checks` the AssertionResult checks of tests/support."""
     text = path.read_text()
     code, literals = blank_literals(text)
+    checks = checks_declared(code) | set(shared_checks)
     found = []
     for m in ASSERTION.finditer(code):
         macro = m.group(1)
@@ -155,7 +179,9 @@ def assertions(path):
             found.append((line, macro, "(the helper's own message)", True))
             continue
         streamed = message_after(code, text, end, literals)
-        if streamed is None:
+        if streamed is None and macro in ("EXPECT_TRUE", "ASSERT_TRUE") and is_check_call(code[m.end():end - 1], checks):
+            found.append((line, macro, "(the check's own words)", True))
+        elif streamed is None:
             found.append((line, macro, None, False))
         else:
             message, lits = streamed
@@ -186,11 +212,15 @@ def main():
     groups = suites(root, chapter)
     if chapter and chapter not in groups:
         sys.exit(f"check_messages: no graded suite tests/{chapter}_*/ in {root}")
+    support = root / "tests" / "support"
+    shared = set()
+    for path in sorted(support.glob("*.[hc]pp")) if support.is_dir() else []:
+        shared |= checks_declared(blank_literals(path.read_text())[0])
     failed = False
     for group, files in groups.items():
         total, bare = 0, []
         for path in files:
-            for line, macro, message, ok in assertions(path):
+            for line, macro, message, ok in assertions(path, shared):
                 total += 1
                 if not ok:
                     what = "streams no message" if message is None else f"says nothing: << {message[:60]}"

@@ -116,7 +116,7 @@ TEST(ClassicMistakes, TranslationInTheBottomRow) {
     const glm::mat4 m = motor::world_to_camera(f);
     EXPECT_TRUE(maps_like_the_frame(m, f));
     for (int row = 0; row < 3; ++row) EXPECT_EQ(m[row][3], 0.0f) << "bottom row, column " << row;
-    EXPECT_EQ(m[3][3], 1.0f);
+    EXPECT_EQ(m[3][3], 1.0f) << "row 4, column 4 is " << m[3][3] << ", expected 1: the bottom row is (0, 0, 0, 1)";
 }
 
 // right = up × back, not back × up: the other order gives a left-handed frame, a mirror
@@ -129,8 +129,11 @@ TEST(ClassicMistakes, LookAtFrameLeftHanded) {
     EXPECT_NEAR(det, 1.0, 1e-6) << "right × up must be back (right-handed)";
     // The eye looks at the target: the target is straight ahead, on the camera's −z axis.
     const glm::vec4 t = motor::world_to_camera(f) * glm::vec4(target, 1.0f);
-    EXPECT_NEAR(t.x, 0.0f, 1e-5f);
-    EXPECT_NEAR(t.y, 0.0f, 1e-5f);
+    const std::string ahead = "the target (0, 0.5, 0) lands at " + motor::test::fixed(glm::vec3(t), 5) +
+                              " in camera space, expected on the -z axis (x = y = 0): back points from the target "
+                              "to the eye";
+    EXPECT_NEAR(t.x, 0.0f, 1e-5f) << ahead;
+    EXPECT_NEAR(t.y, 0.0f, 1e-5f) << ahead;
     EXPECT_LT(t.z, 0.0f) << "the target is behind the camera";
     // And the camera is not upside down: its up axis leans the way of the up it was given.
     // (right = back × up flips right, and then up = back × right flips up: still a

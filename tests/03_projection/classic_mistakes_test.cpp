@@ -42,7 +42,8 @@ TEST(ClassicMistakes, DividingByZInsteadOfMinusZ) {
     // The matrix path: its w must be −z, positive in front of the eye.
     const glm::mat4 m = motor::projection_matrix(motor::perspective_fov(60.0f, 1.0f, 0.1f, 100.0f));
     const glm::vec4 clip = m * glm::vec4(c, 1.0f);
-    EXPECT_FLOAT_EQ(clip.w, 2.0f);
+    EXPECT_FLOAT_EQ(clip.w, 2.0f) << "camera point (0.6, 0.3, -2): the projection matrix gives w = " << clip.w
+                                  << ", expected -z = 2 (positive in front of the eye: the last row is (0, 0, -1, 0))";
     EXPECT_TRUE(lands_at({clip.x / clip.w, clip.y / clip.w}, c, f));
 }
 
@@ -59,8 +60,10 @@ TEST(ClassicMistakes, YNotFlippedToTheDevice) {
     // The corners: NDC (−1, 1), the top left, is device (0, 0).
     const motor::ScreenVertex corner =
         motor::to_screen(glm::vec4(-1.0f, 1.0f, 0.0f, 1.0f), vp, motor::ProjectionKind::orthographic);
-    EXPECT_EQ(corner.x, 0.0f);
-    EXPECT_EQ(corner.y, 0.0f);
+    EXPECT_EQ(corner.x, 0.0f) << "NDC (-1, 1), the top left, lands at (" << corner.x << ", " << corner.y
+                              << "), expected device (0, 0)";
+    EXPECT_EQ(corner.y, 0.0f) << "NDC (-1, 1), the top left, lands at (" << corner.x << ", " << corner.y
+                              << "), expected device (0, 0): y_device = (1 - y_ndc) / 2 H";
 }
 
 // The perspective depth key is 1/z (1/w), which is affine on the screen; −z itself is not,
@@ -77,7 +80,8 @@ TEST(ClassicMistakes, DepthKeyIsOneOverZNotZ) {
     const auto key = [&](float z) {
         return motor::to_screen(m * glm::vec4(0, 0, z, 1), vp, motor::ProjectionKind::perspective).depth;
     };
-    EXPECT_GT(key(-1.0f), key(-3.0f));
+    EXPECT_GT(key(-1.0f), key(-3.0f)) << "the key at distance 1 is " << key(-1.0f) << ", at distance 3 "
+                                      << key(-3.0f) << ": the nearer point must have the larger key (1/z)";
 }
 
 // A corner made by cutting an edge must lie exactly on the plane that cut it: z = −w on the

@@ -30,28 +30,49 @@ bool finite(const glm::vec4& c) {
     return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
 }
 
+/// A clipped polygon for a message: "4 corners: clip (x, y, z, w) weights (a, b, c); ...".
+std::string polygon_text(const motor::ClippedPolygon& p) {
+    std::string text = std::to_string(p.count) + " corners";
+    for (int i = 0; i < p.count && i < 5; ++i)
+        text += (i ? "; " : ": ") + std::string("clip ") + motor::test::fixed(p.corners[i].clip, 4) + " weights " +
+                motor::test::fixed(p.corners[i].bary, 4);
+    return text;
+}
+
 /// What every clipped polygon must satisfy, whatever went in: 0 or 3…5 corners, each
 /// finite, inside both planes exactly, with w > 0; weights that sum to one, are never
 /// negative, and rebuild the corner from the original triangle's corners.
 void expect_invariants(const motor::ClippedPolygon& p, const std::array<glm::vec4, 3>& original) {
-    ASSERT_TRUE(p.count == 0 || (p.count >= 3 && p.count <= 5)) << p.count;
+    ASSERT_TRUE(p.count == 0 || (p.count >= 3 && p.count <= 5))
+        << "clip_triangle gave " << p.count
+        << " corners: a triangle cut by two planes has 0 (nothing left) or 3 to 5 corners";
     double scale = 1.0;
     for (const glm::vec4& c : original)
         for (int k = 0; k < 4; ++k) scale = std::max(scale, std::abs(double(c[k])));
     for (int i = 0; i < p.count; ++i) {
         const motor::ClipVertex& v = p.corners[i];
-        ASSERT_TRUE(finite(v.clip)) << "corner " << i;
-        EXPECT_GE(v.clip.z, -v.clip.w) << "corner " << i << " in front of the near plane";
-        EXPECT_LE(v.clip.z, v.clip.w) << "corner " << i << " beyond the far plane";
-        EXPECT_GE(v.clip.w, motor::min_clip_w);
-        EXPECT_NEAR(v.bary.x + v.bary.y + v.bary.z, 1.0f, 1e-6f);
-        for (int k = 0; k < 3; ++k) EXPECT_GE(v.bary[k], 0.0f);
+        const std::string corner = "corner " + std::to_string(i) + " of " + polygon_text(p);
+        ASSERT_TRUE(finite(v.clip)) << corner << ": a coordinate is not a number";
+        EXPECT_GE(v.clip.z, -v.clip.w) << corner << ": in front of the near plane (z < -w)";
+        EXPECT_LE(v.clip.z, v.clip.w) << corner << ": beyond the far plane (z > w)";
+        EXPECT_GE(v.clip.w, motor::min_clip_w) << corner << ": w " << v.clip.w << " is below min_clip_w "
+                                               << motor::min_clip_w << ", where the divide is safe";
+        EXPECT_NEAR(v.bary.x + v.bary.y + v.bary.z, 1.0f, 1e-6f)
+            << corner << ": the weights sum to " << v.bary.x + v.bary.y + v.bary.z << ", expected 1";
+        for (int k = 0; k < 3; ++k)
+            EXPECT_GE(v.bary[k], 0.0f) << corner << ": weight " << k << " is " << v.bary[k]
+                                       << ", expected >= 0 (a cut corner lies on an edge, between its two ends)";
         const glm::dvec4 rebuilt = double(v.bary.x) * glm::dvec4(original[0]) +
                                    double(v.bary.y) * glm::dvec4(original[1]) +
                                    double(v.bary.z) * glm::dvec4(original[2]);
-        for (int k = 0; k < 4; ++k) EXPECT_NEAR(rebuilt[k], v.clip[k], 1e-6 * scale) << "corner " << i;
+        for (int k = 0; k < 4; ++k)
+            EXPECT_NEAR(rebuilt[k], v.clip[k], 1e-6 * scale)
+                << corner << ": the weights rebuild " << motor::test::fixed(rebuilt, 4)
+                << " from the triangle's corners, not the corner itself: weights and position must be cut alike";
         // No corner twice.
-        for (int j = 0; j < i; ++j) EXPECT_NE(p.corners[j].clip, v.clip) << i << " repeats " << j;
+        for (int j = 0; j < i; ++j)
+            EXPECT_NE(p.corners[j].clip, v.clip) << corner << ": repeats corner " << j
+                                                 << " (a corner on the plane is kept once, not kept and cut)";
     }
 }
 
@@ -77,12 +98,15 @@ TEST(Clip, TriangleInsideIsUnchanged) {
     motor::test::points(1);
     const auto clip = to_clip({{{-1, -1, -2}, {1, -1, -3}, {0, 1, -50}}});
     const motor::ClippedPolygon p = motor::clip_triangle(clip);
-    ASSERT_EQ(p.count, 3);
+    ASSERT_EQ(p.count, 3) << "a triangle wholly between the near and far planes: clip_triangle gave "
+                          << polygon_text(p) << ", expected its 3 corners unchanged";
     for (int k = 0; k < 3; ++k) {
-        EXPECT_EQ(p.corners[k].clip, clip[k]);
+        EXPECT_EQ(p.corners[k].clip, clip[k]) << "corner " << k << " became " << p.corners[k].clip << ", expected "
+                                              << clip[k] << " unchanged, in the same order";
         glm::vec3 unit(0);
         unit[k] = 1;
-        EXPECT_EQ(p.corners[k].bary, unit);
+        EXPECT_EQ(p.corners[k].bary, unit) << "corner " << k << " has weights " << p.corners[k].bary
+                                           << ", expected " << unit << " (the corner itself)";
     }
 }
 
@@ -91,16 +115,25 @@ TEST(Clip, OneVertexBehindTheEyeGivesAQuadrilateral) {
     const Tri t{{{-1, -1, -2}, {1, -1, -2}, {0, 1, 1}}};  // the third is behind the eye
     const auto clip = to_clip(t);
     const motor::ClippedPolygon p = motor::clip_triangle(clip);
-    ASSERT_EQ(p.count, 4);  // cut, not dropped
+    ASSERT_EQ(p.count, 4)  // cut, not dropped
+        << "one corner behind the eye: clip_triangle gave " << polygon_text(p)
+        << ", expected 4 (the two corners in front and one cut on each edge to the corner behind)";
     expect_invariants(p, clip);
-    EXPECT_EQ(cut_corners(p), 2);
+    EXPECT_EQ(cut_corners(p), 2) << cut_corners(p) << " corners made by a cut in " << polygon_text(p)
+                                 << ", expected 2";
     for (int i = 0; i < p.count; ++i) {
         const motor::ClipVertex& v = p.corners[i];
         if (v.bary.z == 0.0f) continue;  // an original corner
-        EXPECT_EQ(v.clip.z, -v.clip.w);  // exactly on the near plane
-        EXPECT_NEAR(camera_point(v, t).z, -kNear, 1e-6);
+        EXPECT_EQ(v.clip.z, -v.clip.w)  // exactly on the near plane
+            << "cut corner " << motor::test::fixed(v.clip, 6) << ": z must be exactly -w (on the near plane); "
+            << "set it so after interpolating";
+        EXPECT_NEAR(camera_point(v, t).z, -kNear, 1e-6)
+            << "cut corner " << i << ": its weights describe camera z = " << camera_point(v, t).z
+            << ", expected the near plane, z = -0.1";
         // A cut corner lies on an edge from the vertex behind: one weight is exactly 0.
-        EXPECT_TRUE(v.bary.x == 0.0f || v.bary.y == 0.0f);
+        EXPECT_TRUE(v.bary.x == 0.0f || v.bary.y == 0.0f)
+            << "cut corner " << i << " has weights " << v.bary
+            << ": it lies on an edge from the corner behind, so the other corner's weight must be exactly 0";
     }
 }
 
@@ -109,20 +142,29 @@ TEST(Clip, TwoVerticesBehindTheEyeGiveATriangle) {
     const Tri t{{{-1, -1, 0.5f}, {1, -1, 3}, {0, 1, -4}}};
     const auto clip = to_clip(t);
     const motor::ClippedPolygon p = motor::clip_triangle(clip);
-    ASSERT_EQ(p.count, 3);
+    ASSERT_EQ(p.count, 3) << "two corners behind the eye: clip_triangle gave " << polygon_text(p)
+                          << ", expected 3 (the corner in front and the two cuts)";
     expect_invariants(p, clip);
-    EXPECT_EQ(cut_corners(p), 2);
+    EXPECT_EQ(cut_corners(p), 2) << cut_corners(p) << " corners made by a cut in " << polygon_text(p)
+                                 << ", expected 2";
     for (int i = 0; i < p.count; ++i)
         if (p.corners[i].bary.z != 1.0f) {
-            EXPECT_NEAR(camera_point(p.corners[i], t).z, -kNear, 1e-6);
+            EXPECT_NEAR(camera_point(p.corners[i], t).z, -kNear, 1e-6)
+                << "cut corner " << i << ": its weights describe camera z = " << camera_point(p.corners[i], t).z
+                << ", expected the near plane, z = -0.1";
         }
 }
 
 TEST(Clip, NothingSurvivesBehindTheEyeOrBetweenEyeAndNearPlane) {
     motor::test::points(1);
-    EXPECT_EQ(motor::clip_triangle(to_clip({{{-1, -1, 2}, {1, -1, 2}, {0, 1, 3}}})).count, 0);
-    EXPECT_EQ(motor::clip_triangle(to_clip({{{-1, -1, -0.05f}, {1, -1, -0.05f}, {0, 1, -0.09f}}})).count, 0);
-    EXPECT_EQ(motor::clip_triangle(to_clip({{{-1, -1, -101}, {1, -1, -200}, {0, 1, -150}}})).count, 0);
+    const int behind = motor::clip_triangle(to_clip({{{-1, -1, 2}, {1, -1, 2}, {0, 1, 3}}})).count;
+    EXPECT_EQ(behind, 0) << "a triangle wholly behind the eye (z = 2, 3) keeps " << behind << " corners, expected 0";
+    const int too_near = motor::clip_triangle(to_clip({{{-1, -1, -0.05f}, {1, -1, -0.05f}, {0, 1, -0.09f}}})).count;
+    EXPECT_EQ(too_near, 0) << "a triangle between the eye and the near plane (z = -0.05, -0.09; near 0.1) keeps "
+                           << too_near << " corners, expected 0";
+    const int too_far = motor::clip_triangle(to_clip({{{-1, -1, -101}, {1, -1, -200}, {0, 1, -150}}})).count;
+    EXPECT_EQ(too_far, 0) << "a triangle beyond the far plane (z = -101 .. -200; far 100) keeps " << too_far
+                          << " corners, expected 0";
 }
 
 TEST(Clip, VertexOnTheEyePlaneWhereWIsZero) {
@@ -130,29 +172,36 @@ TEST(Clip, VertexOnTheEyePlaneWhereWIsZero) {
     // z = 0 is the eye's own plane: w = 0 there, and dividing by it is the classic crash.
     const Tri t{{{-1, -1, -2}, {1, -1, -2}, {0.3f, 0.7f, 0}}};
     const auto clip = to_clip(t);
-    ASSERT_EQ(clip[2].w, 0.0f);
+    ASSERT_EQ(clip[2].w, 0.0f) << "the test's corner at camera z = 0 has w = " << clip[2].w << ", expected 0";
     const motor::ClippedPolygon p = motor::clip_triangle(clip);
-    ASSERT_EQ(p.count, 4);
+    ASSERT_EQ(p.count, 4) << "a corner on the eye's plane (w = 0): clip_triangle gave " << polygon_text(p)
+                          << ", expected 4 (that corner cut off on both its edges)";
     expect_invariants(p, clip);
     for (int i = 0; i < p.count; ++i) {
         const motor::ScreenVertex s = motor::to_screen(p.corners[i].clip, {400, 400}, motor::ProjectionKind::perspective);
-        EXPECT_TRUE(std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.depth));
+        EXPECT_TRUE(std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.depth))
+            << "corner " << i << " lands at (" << s.x << ", " << s.y << ") depth " << s.depth
+            << " on the device: not a number, a divide by w = 0 that clipping should have prevented";
     }
 }
 
 TEST(Clip, VerticesWithTinyW) {
     motor::test::points(2);
     for (float z : {-1e-7f, 1e-7f, -1e-30f, 1e-30f, -std::numeric_limits<float>::denorm_min()}) {
-        SCOPED_TRACE(z);
         const Tri t{{{-1, -1, -2}, {1, -1, -2}, {0, 1, z}}};
         const auto clip = to_clip(t);
         const motor::ClippedPolygon p = motor::clip_triangle(clip);
-        ASSERT_EQ(p.count, 4);
+        const std::string which = "a corner at camera z = " + motor::test::number_text(z) + " (w nearly 0)";
+        ASSERT_EQ(p.count, 4) << which << ": clip_triangle gave " << polygon_text(p) << ", expected 4";
         expect_invariants(p, clip);
         for (int i = 0; i < p.count; ++i) {
             const motor::ScreenVertex s = motor::to_screen(p.corners[i].clip, {400, 400}, motor::ProjectionKind::perspective);
-            EXPECT_TRUE(std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.depth));
-            EXPECT_LE(s.depth, 1.0f / kNear * (1 + 1e-6f));  // never nearer than the near plane
+            EXPECT_TRUE(std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.depth))
+                << which << ": corner " << i << " lands at (" << s.x << ", " << s.y << ") depth " << s.depth
+                << ": not a number";
+            EXPECT_LE(s.depth, 1.0f / kNear * (1 + 1e-6f))  // never nearer than the near plane
+                << which << ": corner " << i << " has depth key " << s.depth
+                << ", nearer than the near plane's 1/0.1 = 10";
         }
     }
 }
@@ -171,22 +220,33 @@ TEST(Clip, VertexExactlyOnTheNearPlaneIsKeptOnce) {
     const glm::vec4 behind_a = m * glm::vec4(-1, 1, 1, 1), behind_b = m * glm::vec4(1, 1, 2, 1);
     {
         const motor::ClippedPolygon p = motor::clip_triangle({on, inside_a, inside_b});
-        ASSERT_EQ(p.count, 3);
-        EXPECT_EQ(p.corners[0].clip, on);
-        EXPECT_EQ(cut_corners(p), 0);
+        ASSERT_EQ(p.count, 3) << "a corner exactly on the near plane, two inside: clip_triangle gave "
+                              << polygon_text(p) << ", expected the 3 corners (on the plane counts as inside)";
+        EXPECT_EQ(p.corners[0].clip, on) << "the corner on the plane became " << p.corners[0].clip
+                                         << ", expected it unchanged, " << on;
+        EXPECT_EQ(cut_corners(p), 0) << cut_corners(p) << " corners made by a cut in " << polygon_text(p)
+                                     << ", expected none";
     }
     {
         // One corner on the plane, one inside, one behind: a triangle, one new corner.
         const std::array<glm::vec4, 3> in{on, inside_a, behind_a};
         const motor::ClippedPolygon p = motor::clip_triangle(in);
-        ASSERT_EQ(p.count, 3);
+        ASSERT_EQ(p.count, 3) << "one corner on the near plane, one inside, one behind: clip_triangle gave "
+                              << polygon_text(p) << ", expected 3 (one new corner; the one on the plane kept once)";
         expect_invariants(p, in);
-        EXPECT_EQ(cut_corners(p), 1);
+        EXPECT_EQ(cut_corners(p), 1) << cut_corners(p) << " corners made by a cut in " << polygon_text(p)
+                                     << ", expected 1";
     }
     // Touching the plane at a corner or along an edge, the rest behind: nothing to draw.
-    EXPECT_EQ(motor::clip_triangle({on, behind_a, behind_b}).count, 0);
-    EXPECT_EQ(motor::clip_triangle({on, on_too, behind_a}).count, 0);
-    EXPECT_EQ(motor::clip_triangle({on, on_too, inside_b}).count, 3);
+    const int touching = motor::clip_triangle({on, behind_a, behind_b}).count;
+    EXPECT_EQ(touching, 0) << "one corner on the near plane, two behind: " << touching
+                           << " corners kept, expected 0 (nothing of area is in front)";
+    const int edge_on = motor::clip_triangle({on, on_too, behind_a}).count;
+    EXPECT_EQ(edge_on, 0) << "an edge on the near plane, the third corner behind: " << edge_on
+                          << " corners kept, expected 0";
+    const int edge_in = motor::clip_triangle({on, on_too, inside_b}).count;
+    EXPECT_EQ(edge_in, 3) << "an edge on the near plane, the third corner inside: " << edge_in
+                          << " corners kept, expected 3 (nothing to cut)";
 }
 
 TEST(Clip, CornersThatAreNotNumbersGiveNothing) {
@@ -197,7 +257,10 @@ TEST(Clip, CornersThatAreNotNumbersGiveNothing) {
             for (int k = 0; k < 4; ++k) {
                 std::array<glm::vec4, 3> clip = to_clip({{{-1, -1, -2}, {1, -1, -2}, {0, 1, 1}}});
                 clip[corner][k] = b;
-                EXPECT_EQ(motor::clip_triangle(clip).count, 0) << b << " at corner " << corner << "." << k;
+                EXPECT_EQ(motor::clip_triangle(clip).count, 0)
+                    << "a clip-space corner with " << b << " in corner " << corner << ", coordinate "
+                    << "xyzw"[k] << ": " << motor::clip_triangle(clip).count
+                    << " corners kept, expected 0 (a corner that is not a number drops the triangle)";
             }
 }
 
@@ -206,12 +269,17 @@ TEST(Clip, FarPlaneCutsToo) {
     const Tri t{{{-1, -1, -50}, {1, -1, -50}, {0, 10, -300}}};
     const auto clip = to_clip(t);
     const motor::ClippedPolygon p = motor::clip_triangle(clip);
-    ASSERT_EQ(p.count, 4);
+    ASSERT_EQ(p.count, 4) << "one corner beyond the far plane: clip_triangle gave " << polygon_text(p)
+                          << ", expected 4: the far plane z = w cuts too";
     expect_invariants(p, clip);
     for (int i = 0; i < p.count; ++i)
         if (p.corners[i].bary.z != 0.0f) {
-            EXPECT_EQ(p.corners[i].clip.z, p.corners[i].clip.w);  // exactly on the far plane
-            EXPECT_NEAR(camera_point(p.corners[i], t).z, -kFar, 1e-3);
+            EXPECT_EQ(p.corners[i].clip.z, p.corners[i].clip.w)  // exactly on the far plane
+                << "cut corner " << motor::test::fixed(p.corners[i].clip, 6)
+                << ": z must be exactly w (on the far plane)";
+            EXPECT_NEAR(camera_point(p.corners[i], t).z, -kFar, 1e-3)
+                << "cut corner " << i << ": its weights describe camera z = " << camera_point(p.corners[i], t).z
+                << ", expected the far plane, z = -100";
         }
 }
 
@@ -220,9 +288,11 @@ TEST(Clip, BothPlanesAtOnceGiveAPentagon) {
     const Tri t{{{0, 0, 1}, {0, 10, -200}, {5, 0, -50}}};  // behind, beyond far, between
     const auto clip = to_clip(t);
     const motor::ClippedPolygon p = motor::clip_triangle(clip);
-    ASSERT_EQ(p.count, 5);
+    ASSERT_EQ(p.count, 5) << "one corner behind the eye, one beyond far, one between: clip_triangle gave "
+                          << polygon_text(p) << ", expected 5 (cut by the near plane, then by the far one)";
     expect_invariants(p, clip);
-    EXPECT_EQ(cut_corners(p), 4);
+    EXPECT_EQ(cut_corners(p), 4) << cut_corners(p) << " corners made by a cut in " << polygon_text(p)
+                                 << ", expected 4";
 }
 
 TEST(Clip, TheLineWhereZAndWAreBothZeroNeverReachesTheDivide) {
@@ -290,15 +360,21 @@ TEST(Clip, RandomTrianglesKeepTheInvariantsAndTheArea) {
         const auto clip = to_clip(t);
         const motor::ClippedPolygon p = motor::clip_triangle(clip);
         expect_invariants(p, clip);
-        if (::testing::Test::HasFailure()) FAIL() << "triangle " << n;
+        if (::testing::Test::HasFailure())
+            FAIL() << "random triangle " << n << ", camera corners " << motor::test::fixed(t[0], 3) << ", "
+                   << motor::test::fixed(t[1], 3) << ", " << motor::test::fixed(t[2], 3) << " (see above)";
         // The area left equals the area an independent double-precision clipper leaves.
         const double expected = clipped_area(t, clip);
-        EXPECT_NEAR(area_of(p, t), expected, 1e-5 * std::max(1.0, expected)) << "triangle " << n;
+        EXPECT_NEAR(area_of(p, t), expected, 1e-5 * std::max(1.0, expected))
+            << "random triangle " << n << ", camera corners " << motor::test::fixed(t[0], 3) << ", "
+            << motor::test::fixed(t[1], 3) << ", " << motor::test::fixed(t[2], 3) << ": the clipped polygon has area "
+            << area_of(p, t) << " in camera space, a double-precision clipper leaves " << expected;
         cut += cut_corners(p) > 0;
         empty += p.count == 0;
     }
-    EXPECT_GT(cut, 4000);  // the random set does exercise the cuts
-    EXPECT_GT(empty, 1000);
+    EXPECT_GT(cut, 4000)  // the random set does exercise the cuts
+        << "only " << cut << " of 20000 random triangles were cut, expected over 4000";
+    EXPECT_GT(empty, 1000) << "only " << empty << " of 20000 random triangles left nothing, expected over 1000";
 }
 
 TEST(Clip, ASharedEdgeIsCutTheSameWayFromBothSides) {
@@ -322,8 +398,11 @@ TEST(Clip, ASharedEdgeIsCutTheSameWayFromBothSides) {
             if (on_ab(p.corners[i], 0, 1)) from_p.insert({p.corners[i].clip.x, p.corners[i].clip.y, p.corners[i].clip.z, p.corners[i].clip.w});
         for (int i = 0; i < q.count; ++i)
             if (on_ab(q.corners[i], 0, 1)) from_q.insert({q.corners[i].clip.x, q.corners[i].clip.y, q.corners[i].clip.z, q.corners[i].clip.w});
-        ASSERT_EQ(from_p.size(), 1u);
-        EXPECT_EQ(from_p, from_q) << "pair " << n;
+        ASSERT_EQ(from_p.size(), 1u) << "pair " << n << ": the edge a-b crosses the near plane once, but "
+                                     << from_p.size() << " corners on it were made";
+        EXPECT_EQ(from_p, from_q)
+            << "pair " << n << ": the edge a-b is cut at another point when walked b to a: a crack opens between "
+            << "the two triangles (cut an edge always from its inside end, whichever way it is walked)";
     }
 }
 
@@ -379,8 +458,10 @@ Coverage render_and_cast(const Tri& t) {
                               double(v.bary.z) * glm::dvec3(t[2]);
         EXPECT_LE(at.z, -kNear * (1 - 1e-4)) << "corner " << k << " of the clipped polygon is behind the near plane";
         const motor::ScreenVertex s = motor::to_screen(v.clip, viewport, motor::ProjectionKind::perspective);
-        EXPECT_TRUE(std::isfinite(s.depth));
-        EXPECT_LE(s.depth, 1.0f / kNear * (1 + 1e-5f));
+        EXPECT_TRUE(std::isfinite(s.depth)) << "corner " << k << " of the clipped polygon has depth key " << s.depth;
+        EXPECT_LE(s.depth, 1.0f / kNear * (1 + 1e-5f))
+            << "corner " << k << " of the clipped polygon has depth key " << s.depth
+            << ", nearer than the near plane's 1/0.1 = 10";
         screen.emplace_back(s.x, s.y);
     }
     if (screen.size() >= 3)
@@ -415,11 +496,21 @@ TEST(Clip, NothingIsDrawnFromBehindTheEye) {
         {{{-1, -1, -2}, {1, -1, -2}, {0.3f, 0.7f, 0}}},    // a corner at w = 0
         {{{-0.2f, -0.1f, -0.5f}, {0.3f, -0.2f, 0.5f}, {0, 0.3f, 0.02f}}},  // mostly behind
     };
-    for (const Tri& t : cases) {
+    for (std::size_t n = 0; n < std::size(cases); ++n) {
+        const Tri& t = cases[n];
         const Coverage c = render_and_cast(t);
-        EXPECT_FALSE(c.expected.empty());
-        EXPECT_EQ(c.drawn, c.expected);
-        EXPECT_LT(c.ambiguous, static_cast<int>(c.expected.size()) / 50 + 10);
+        const std::string which = "case " + std::to_string(n) + ", camera corners " + motor::test::fixed(t[0]) +
+                                  ", " + motor::test::fixed(t[1]) + ", " + motor::test::fixed(t[2]);
+        EXPECT_FALSE(c.expected.empty()) << which << ": the ray cast finds no pixel of it in view";
+        int extra = 0, missing = 0;
+        for (const auto& pixel : c.drawn) extra += !c.expected.count(pixel);
+        for (const auto& pixel : c.expected) missing += !c.drawn.count(pixel);
+        EXPECT_EQ(c.drawn, c.expected)
+            << which << ": the clipped polygon covers " << c.drawn.size() << " pixel centres, the ray cast "
+            << c.expected.size() << " (" << extra << " extra, " << missing
+            << " missing): extra pixels come from a part behind the eye, divided by a negative w";
+        EXPECT_LT(c.ambiguous, static_cast<int>(c.expected.size()) / 50 + 10)
+            << which << ": " << c.ambiguous << " pixel centres within a hair of an edge, too many to compare";
     }
 }
 
@@ -431,26 +522,36 @@ TEST(Clip, DividingBeforeClippingDrawsWhatIsBehindTheEye) {
     const auto clip = to_clip(behind);
     for (const glm::vec4& c : clip) {
         const motor::ScreenVertex s = motor::to_screen(c, {400, 400}, motor::ProjectionKind::perspective);
-        EXPECT_GT(s.x, 0.0f);
-        EXPECT_LT(s.x, 400.0f);
-        EXPECT_GT(s.y, 0.0f);
-        EXPECT_LT(s.y, 400.0f);
+        const std::string seen = "a corner behind the eye, divided by its negative w, lands at (" +
+                                 motor::test::fixed(s.x) + ", " + motor::test::fixed(s.y) +
+                                 "), expected inside the 400 x 400 device (mirrored through the centre)";
+        EXPECT_GT(s.x, 0.0f) << seen;
+        EXPECT_LT(s.x, 400.0f) << seen;
+        EXPECT_GT(s.y, 0.0f) << seen;
+        EXPECT_LT(s.y, 400.0f) << seen;
     }
     // Mirrored: camera y = −1 (below the eye) lands above the centre.
-    EXPECT_LT(motor::to_screen(clip[0], {400, 400}, motor::ProjectionKind::perspective).y, 200.0f);
+    EXPECT_LT(motor::to_screen(clip[0], {400, 400}, motor::ProjectionKind::perspective).y, 200.0f)
+        << "camera y = -1 behind the eye lands at device y = "
+        << motor::to_screen(clip[0], {400, 400}, motor::ProjectionKind::perspective).y
+        << ", expected above the centre row 200 (mirrored)";
     // Clipped first, nothing is left to draw (chapter 04's draw_triangle draws nothing of
     // an empty polygon; its suite tests that).
-    EXPECT_EQ(motor::clip_triangle(clip).count, 0);
+    EXPECT_EQ(motor::clip_triangle(clip).count, 0)
+        << "a triangle wholly behind the eye (z = 2): clip_triangle gave " << polygon_text(motor::clip_triangle(clip))
+        << ", expected nothing: clip before the divide";
 }
 
 TEST(InViewVolume, IsTheClipCube) {
     motor::test::points(1);
-    EXPECT_TRUE(motor::in_view_volume({0, 0, 0, 1}));
-    EXPECT_TRUE(motor::in_view_volume({1, -1, 1, 1}));
-    EXPECT_TRUE(motor::in_view_volume({-2, 2, -2, 2}));
-    EXPECT_FALSE(motor::in_view_volume({1.01f, 0, 0, 1}));
-    EXPECT_FALSE(motor::in_view_volume({0, 0, -1.01f, 1}));
-    EXPECT_FALSE(motor::in_view_volume({0, 0, 0, -1}));  // behind the eye: −w ≤ x ≤ w fails anyway
-    EXPECT_FALSE(motor::in_view_volume({0, 0, 0, 0}));
-    EXPECT_FALSE(motor::in_view_volume({NAN, 0, 0, 1}));
+    const char* cube = ": the view volume is -w <= x, y, z <= w";
+    EXPECT_TRUE(motor::in_view_volume({0, 0, 0, 1})) << "clip (0, 0, 0, 1), the centre, must be in" << cube;
+    EXPECT_TRUE(motor::in_view_volume({1, -1, 1, 1})) << "clip (1, -1, 1, 1), a corner of the cube, must be in" << cube;
+    EXPECT_TRUE(motor::in_view_volume({-2, 2, -2, 2})) << "clip (-2, 2, -2, 2), a corner at w = 2, must be in" << cube;
+    EXPECT_FALSE(motor::in_view_volume({1.01f, 0, 0, 1})) << "clip (1.01, 0, 0, 1) must be out" << cube;
+    EXPECT_FALSE(motor::in_view_volume({0, 0, -1.01f, 1})) << "clip (0, 0, -1.01, 1) must be out" << cube;
+    EXPECT_FALSE(motor::in_view_volume({0, 0, 0, -1}))  // behind the eye: −w ≤ x ≤ w fails anyway
+        << "clip (0, 0, 0, -1), behind the eye, must be out" << cube;
+    EXPECT_FALSE(motor::in_view_volume({0, 0, 0, 0})) << "clip (0, 0, 0, 0), the eye itself, must be out";
+    EXPECT_FALSE(motor::in_view_volume({NAN, 0, 0, 1})) << "clip (NaN, 0, 0, 1) must be out";
 }

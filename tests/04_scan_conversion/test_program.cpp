@@ -28,7 +28,7 @@ TEST(Program, WritesItsFilesAndMatchesGolden) {
     motor::test::points(4);
     const fs::path out = motor::test::output_dir() / "out";
     const motor::test::ProgramRun run = motor::test::run_chapter("--out '" + out.string() + "' --frames 3");
-    ASSERT_EQ(run.exit_code, 0) << run.err;
+    ASSERT_EQ(run.exit_code, 0) << "chapter-04 exits with " << run.exit_code << ", expected 0: " << run.err;
     EXPECT_EQ(run.err, "") << "chapter-04 wrote to stderr on a good run: " << run.err;
     for (const char* stage : {"load", "transform", "scan conversion", "truncation demo"})
         EXPECT_NE(run.out.find(stage), std::string::npos) << "no stage " << stage << " in\n" << run.out;
@@ -68,8 +68,8 @@ TEST(Program, CullingDoesNotChangeTheClosedBunnysCoverage) {
     const fs::path dir = motor::test::output_dir();
     const auto on = motor::test::run_chapter("--out '" + (dir / "on").string() + "' --frames 1 --cull on");
     const auto off = motor::test::run_chapter("--out '" + (dir / "off").string() + "' --frames 1 --cull off");
-    ASSERT_EQ(on.exit_code, 0) << on.err;
-    ASSERT_EQ(off.exit_code, 0) << off.err;
+    ASSERT_EQ(on.exit_code, 0) << "chapter-04 exits with " << on.exit_code << ", expected 0: " << on.err;
+    ASSERT_EQ(off.exit_code, 0) << "chapter-04 exits with " << off.exit_code << ", expected 0: " << off.err;
     const motor::Image a = motor::read_image(dir / "on" / "bunny_depth.png");
     const motor::Image b = motor::read_image(dir / "off" / "bunny_depth.png");
     long long differ = 0;
