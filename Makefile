@@ -18,7 +18,7 @@ CHAPTER_TARGETS := $(foreach c,$(CHAPTERS),chapter-$(firstword $(subst _, ,$(c))
 
 help:
 	@echo "make run          render the report's full scene (chapter 08) from the committed assets"
-	@echo "make view         chapter 08 in a window (SDL2): keys 1 2 3 R B M S T, Q quits (ARGS=... to pass options)"
+	@echo "make view         chapter 08 in a window (SDL2): keys 1 2 3 R B M S T, drag orbits, wheel zooms, P screenshot, Q quits (ARGS=... to pass options)"
 	@echo "make chapter-NN   build chapter NN (Release) and run it with its defaults (ARGS=... to pass options)"
 	@echo "make test         build everything and run every suite"
 	@echo "make test-asan    the same with AddressSanitizer and UndefinedBehaviorSanitizer"
