@@ -258,6 +258,11 @@ def pareto_panel(svg, rows, title, top):
         shape, colour, _ = KINDS[kind_of(r["variant"], r["kind"])]
         svg.marker(shape, x, y, FRONT if r["kind"] == "front" else colour, 5 if r["kind"] == "front" else 4)
     obstacles = [(x - 6, y - 7, x + 6, y + 7) for x, y in xy]
+    for ((ax, ay), _), ((bx, by), _) in zip(front, front[1:]):  # the front's line, every few pixels
+        steps = max(1, int(math.hypot(bx - ax, by - ay) / 5))
+        for i in range(steps + 1):
+            x, y = ax + (bx - ax) * i / steps, ay + (by - ay) * i / steps
+            obstacles.append((x - 1.5, y - 1.5, x + 1.5, y + 1.5))
     labels = place_labels([(x, y, r["variant"]) for (x, y), r in front], obstacles,
                           (x0 + 2, y0 + 2, x0 + w - 2, y0 + h - 2), 10)
     for ((px, py), _), (lx, ly, anchor, label, leader) in zip(front, labels):
