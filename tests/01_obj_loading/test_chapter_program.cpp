@@ -108,66 +108,75 @@ std::vector<std::string> lines_of(const std::string& text) {
 TEST(Chapter01Program, DefaultRunPrintsTheBunnyStatistics) {
     motor::test::points(2);
     const DefaultRun& d = default_run();
-    ASSERT_EQ(d.run.exit_code, 0) << d.run.err;
-    EXPECT_EQ(d.run.err, "");
+    ASSERT_EQ(d.run.exit_code, 0) << "chapter-01 exits with " << d.run.exit_code << ", expected 0: " << d.run.err;
+    EXPECT_EQ(d.run.err, "") << "chapter-01 wrote to stderr on a good run: " << d.run.err;
     const std::string& out = d.run.out;
-    EXPECT_NE(out.find("vertices               1839\n"), std::string::npos) << out;
-    EXPECT_NE(out.find("triangles              3674\n"), std::string::npos) << out;
-    EXPECT_NE(out.find("normals                0 stored"), std::string::npos) << out;
-    EXPECT_NE(out.find("degenerate triangles   0\n"), std::string::npos) << out;
-    EXPECT_NE(out.find("unreferenced vertices  0\n"), std::string::npos) << out;
-    EXPECT_NE(out.find("min (-4.958475, -0.003149, -3.729833)"), std::string::npos) << out;
-    EXPECT_NE(out.find("5511 edges"), std::string::npos) << out;  // assets/README.md: 5,511 edges
-    EXPECT_NE(out.find("  load "), std::string::npos) << out;
+    // assets/README.md: the bunny's counts, its box, 5,511 edges.
+    for (const char* line : {"vertices               1839\n", "triangles              3674\n",
+                             "normals                0 stored", "degenerate triangles   0\n",
+                             "unreferenced vertices  0\n", "min (-4.958475, -0.003149, -3.729833)", "5511 edges",
+                             "  load "})
+        EXPECT_NE(out.find(line), std::string::npos)
+            << "chapter-01 does not print \"" << line << "\" for the bunny (assets/README.md's numbers); it printed:\n"
+            << out;
 }
 
 TEST(Chapter01Program, WritesBothImagesAndSaysSo) {
     motor::test::points(2);
     const DefaultRun& d = default_run();
-    ASSERT_EQ(d.run.exit_code, 0) << d.run.err;
+    ASSERT_EQ(d.run.exit_code, 0) << "chapter-01 exits with " << d.run.exit_code << ", expected 0: " << d.run.err;
     for (const char* name : {"bunny_points.png", "bunny_wireframe.png"}) {
         const fs::path path = d.out / name;
-        ASSERT_TRUE(fs::exists(path)) << path;
-        EXPECT_GT(fs::file_size(path), 0u);
-        EXPECT_NE(d.run.out.find("wrote " + path.string() + "\n"), std::string::npos) << d.run.out;
+        ASSERT_TRUE(fs::exists(path)) << "chapter-01 did not write " << path;
+        EXPECT_GT(fs::file_size(path), 0u) << name << " is empty";
+        EXPECT_NE(d.run.out.find("wrote " + path.string() + "\n"), std::string::npos)
+            << "chapter-01 does not say \"wrote " << path.string() << "\"; it printed:\n" << d.run.out;
         const motor::Image image = motor::read_image(path);
-        EXPECT_EQ(image.width, 400);
-        EXPECT_EQ(image.height, 400);
+        EXPECT_EQ(image.width, 400) << name << " is " << image.width << " x " << image.height << ", expected 400 x 400";
+        EXPECT_EQ(image.height, 400) << name << " is " << image.width << " x " << image.height
+                                     << ", expected 400 x 400";
     }
 }
 
 TEST(Chapter01Program, BunnyIsWhereTheMappingPutsItUpright) {
     motor::test::points(4);
     const DefaultRun& d = default_run();
-    ASSERT_EQ(d.run.exit_code, 0) << d.run.err;
+    ASSERT_EQ(d.run.exit_code, 0) << "chapter-01 exits with " << d.run.exit_code << ", expected 0: " << d.run.err;
     const PixelBox want = expected_box();
     // A wireframe line covers exactly the pixels of its end points, so the drawn box is the
     // vertices' box (±1 for rounding); a point is a disc of radius 1.5, so ±2 there.
     const std::array<std::pair<const char*, int>, 2> images = {{{"bunny_wireframe.png", 1}, {"bunny_points.png", 2}}};
     for (const auto& [name, slack] : images) {
-        SCOPED_TRACE(name);
         const motor::Image image = motor::read_image(d.out / name);
         const PixelBox got = drawn_box(image);
-        EXPECT_NEAR(got.x0, want.x0, slack);
-        EXPECT_NEAR(got.x1, want.x1, slack);
-        EXPECT_NEAR(got.y0, want.y0, slack);
-        EXPECT_NEAR(got.y1, want.y1, slack);
+        const std::string boxes = std::string(name) + ": the drawn pixels span columns " + std::to_string(got.x0) +
+                                  ".." + std::to_string(got.x1) + ", rows " + std::to_string(got.y0) + ".." +
+                                  std::to_string(got.y1) + "; the vertices mapped by hand span columns " +
+                                  std::to_string(want.x0) + ".." + std::to_string(want.x1) + ", rows " +
+                                  std::to_string(want.y0) + ".." + std::to_string(want.y1) + " (+-" +
+                                  std::to_string(slack) + ")";
+        EXPECT_NEAR(got.x0, want.x0, slack) << boxes;
+        EXPECT_NEAR(got.x1, want.x1, slack) << boxes;
+        EXPECT_NEAR(got.y0, want.y0, slack) << boxes << ": is y flipped (row 0 at the top)?";
+        EXPECT_NEAR(got.y1, want.y1, slack) << boxes << ": is y flipped (row 0 at the top)?";
         // Upright: the bunny sits on y ≈ 0 and its ears reach up, so its lowest pixel row is
         // far below the centre of the image and its top row far above it.
-        EXPECT_GT(got.y1, 300);
-        EXPECT_LT(got.y0, 100);
+        EXPECT_GT(got.y1, 300) << boxes << ": the bunny's feet should be below row 300 (upright, y flipped)";
+        EXPECT_LT(got.y0, 100) << boxes << ": the bunny's ears should reach above row 100 (upright, y flipped)";
         // Nothing in the corners: the unit disc maps inside a circle of radius 180.
         for (int y = 0; y < 40; ++y)
             for (int x = 0; x < 40; ++x)
                 for (const auto& [cx, cy] : std::array<std::pair<int, int>, 4>{{{x, y}, {399 - x, y}, {x, 399 - y}, {399 - x, 399 - y}}})
-                    ASSERT_EQ(image.at(cx, cy), background) << "pixel " << cx << "," << cy;
+                    ASSERT_EQ(image.at(cx, cy), background)
+                        << name << ": corner pixel (" << cx << ", " << cy
+                        << ") is drawn, expected background: the unit disc maps inside a circle of radius 180";
     }
 }
 
 TEST(Chapter01Program, WireframeMatchesGolden) {
     motor::test::points(3);
     const DefaultRun& d = default_run();
-    ASSERT_EQ(d.run.exit_code, 0) << d.run.err;
+    ASSERT_EQ(d.run.exit_code, 0) << "chapter-01 exits with " << d.run.exit_code << ", expected 0: " << d.run.err;
     // Integer Bresenham from the same float end points: identical on any x86-64 build, so
     // the threshold only allows a handful of lines to move by one pixel.
     motor::test::expect_matches_golden(motor::read_image(d.out / "bunny_wireframe.png"),
@@ -178,27 +187,32 @@ TEST(Chapter01Program, OtherMeshNamesItsImages) {
     motor::test::points(1);
     const fs::path out = motor::test::output_dir();
     const auto run = motor::test::run_chapter("--mesh meshes/cube.obj --out '" + out.string() + "'");
-    ASSERT_EQ(run.exit_code, 0) << run.err;
-    EXPECT_NE(run.out.find("vertices               8\n"), std::string::npos) << run.out;
-    EXPECT_NE(run.out.find("triangles              12\n"), std::string::npos) << run.out;
-    EXPECT_NE(run.out.find("uvs                    4 stored, at every corner: yes"), std::string::npos) << run.out;
-    EXPECT_NE(run.out.find("groups                 6\n"), std::string::npos) << run.out;
-    EXPECT_TRUE(fs::exists(out / "cube_points.png"));
-    EXPECT_TRUE(fs::exists(out / "cube_wireframe.png"));
+    ASSERT_EQ(run.exit_code, 0) << "chapter-01 --mesh meshes/cube.obj exits with " << run.exit_code
+                                << ", expected 0: " << run.err;
+    for (const char* line : {"vertices               8\n", "triangles              12\n",
+                             "uvs                    4 stored, at every corner: yes", "groups                 6\n"})
+        EXPECT_NE(run.out.find(line), std::string::npos)
+            << "chapter-01 --mesh meshes/cube.obj does not print \"" << line << "\"; it printed:\n" << run.out;
+    EXPECT_TRUE(fs::exists(out / "cube_points.png"))
+        << "chapter-01 --mesh meshes/cube.obj did not write cube_points.png (images are named after the mesh)";
+    EXPECT_TRUE(fs::exists(out / "cube_wireframe.png"))
+        << "chapter-01 --mesh meshes/cube.obj did not write cube_wireframe.png (images are named after the mesh)";
 }
 
 // A bad --mesh: exit status 1, one line on stderr that names the file (and the line), and
 // no output written at all.
 void expect_bad_mesh(const std::string& mesh, const std::string& words) {
-    SCOPED_TRACE(mesh);
     const fs::path out = motor::test::output_dir() / "out";
     const auto run = motor::test::run_chapter("--mesh '" + mesh + "' --out '" + out.string() + "'");
-    EXPECT_EQ(run.exit_code, 1);
+    const std::string which = "chapter-01 --mesh " + mesh;
+    EXPECT_EQ(run.exit_code, 1) << which << " exits with " << run.exit_code << ", expected 1 (bad input)";
     const auto err = lines_of(run.err);
-    ASSERT_EQ(err.size(), 1u) << run.err;
-    EXPECT_EQ(err[0].rfind("chapter-01: error: ", 0), 0u) << err[0];
-    EXPECT_NE(err[0].find(words), std::string::npos) << err[0];
-    EXPECT_FALSE(fs::exists(out) && !fs::is_empty(out)) << "output written for a bad mesh";
+    ASSERT_EQ(err.size(), 1u) << which << " writes " << err.size() << " lines on stderr, expected one: " << run.err;
+    EXPECT_EQ(err[0].rfind("chapter-01: error: ", 0), 0u)
+        << which << " should say \"chapter-01: error: ...\", it says: " << err[0];
+    EXPECT_NE(err[0].find(words), std::string::npos)
+        << which << ": the error should name \"" << words << "\" (the file, the line, the reason); it says: " << err[0];
+    EXPECT_FALSE(fs::exists(out) && !fs::is_empty(out)) << which << ": output written for a bad mesh";
 }
 
 TEST(Chapter01Program, BadMeshExitsWithOneLine) {
@@ -216,10 +230,12 @@ TEST(Chapter01Program, UnknownOptionIsRefused) {
     motor::test::points(1);
     const fs::path out = motor::test::output_dir() / "out";
     const auto run = motor::test::run_chapter("--meshh meshes/cube.obj --out '" + out.string() + "'");
-    EXPECT_EQ(run.exit_code, 1);
-    EXPECT_EQ(lines_of(run.err).size(), 1u) << run.err;
-    EXPECT_NE(run.err.find("--meshh"), std::string::npos) << run.err;
-    EXPECT_FALSE(fs::exists(out));
+    EXPECT_EQ(run.exit_code, 1) << "chapter-01 --meshh exits with " << run.exit_code << ", expected 1";
+    EXPECT_EQ(lines_of(run.err).size(), 1u) << "chapter-01 --meshh should write one line on stderr, it writes: "
+                                            << run.err;
+    EXPECT_NE(run.err.find("--meshh"), std::string::npos)
+        << "chapter-01's error for an unknown option should name it (--meshh); it says: " << run.err;
+    EXPECT_FALSE(fs::exists(out)) << "chapter-01 --meshh refused its options but still made " << out;
 }
 
 }  // namespace

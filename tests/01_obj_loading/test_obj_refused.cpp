@@ -105,7 +105,7 @@ TEST(ObjRefused, BinaryGarbage) {
     const std::filesystem::path path = motor::test::asset("meshes/bad/garbage.bin");
     std::ifstream in(path, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    ASSERT_EQ(bytes.size(), 2048u);
+    ASSERT_EQ(bytes.size(), 2048u) << "the test asset garbage.bin has " << bytes.size() << " bytes, expected 2048";
     int line = 1;
     for (std::size_t i = 0; i < bytes.size(); ++i) {
         const auto c = static_cast<unsigned char>(bytes[i]);
@@ -137,7 +137,7 @@ TEST(ObjRefused, FifoIsRefusedWithoutBlocking) {
     motor::test::points(1);
     // Opening a FIFO for reading waits for a writer: the loader must refuse it unopened.
     const std::string path = (motor::test::output_dir() / "pipe.obj").string();
-    ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+    ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0) << "the test could not make the FIFO " << path;
     expect_refused([&] { motor::load_obj(path); }, path, 0, "is not a regular file");
 }
 
@@ -146,7 +146,7 @@ TEST(ObjRefused, UnreadableFile) {
     // A regular file that opens but whose read fails (EIO): what a failing disk looks like.
     // (Permission bits cannot show this here: the tests may run as root.)
     const std::string path = "/proc/self/mem";
-    ASSERT_TRUE(std::filesystem::is_regular_file(path));
+    ASSERT_TRUE(std::filesystem::is_regular_file(path)) << "the test needs " << path << " to be a regular file";
     expect_refused([&] { motor::load_obj(path); }, path, 0, "cannot be read");
 }
 

@@ -72,16 +72,28 @@ std::vector<PolygonTriangle> triangulate(const Outline& p, bool in_x_plane = fal
 // adding up to the polygon's, and every point of a grid inside the polygon in exactly one
 // triangle, every point outside in none.
 void expect_exact_cover(const Outline& p, const std::vector<PolygonTriangle>& triangles) {
-    ASSERT_EQ(triangles.size(), p.size() - 2);
+    const std::string polygon = "the polygon of " + std::to_string(p.size()) + " corners, signed area " +
+                                motor::test::fixed(signed_area(p), 4) + ", starting at " +
+                                motor::test::fixed(p[0], 3);
+    ASSERT_EQ(triangles.size(), p.size() - 2) << polygon << ": " << triangles.size() << " triangles, expected n - 2 = "
+                                              << p.size() - 2;
     const double area = signed_area(p);
     double sum = 0;
     for (const PolygonTriangle& t : triangles) {
-        for (int k : t) ASSERT_TRUE(k >= 0 && k < static_cast<int>(p.size()));
+        std::string tri = "(";  // appended, not a chain of operator+ (GCC 12 warns falsely, -Wrestrict)
+        for (int i = 0; i < 3; ++i) tri.append(i ? ", " : "").append(std::to_string(t[i]));
+        tri.append(")");
+        for (int k : t)
+            ASSERT_TRUE(k >= 0 && k < static_cast<int>(p.size()))
+                << polygon << ": triangle " << tri << " names corner " << k << ", which the polygon does not have";
         const double a = signed_area(p, t);
-        EXPECT_GE(a * area, 0.0) << "a triangle wound against the polygon";
+        EXPECT_GE(a * area, 0.0) << polygon << ": triangle " << tri << " has signed area " << a
+                                 << ", wound against the polygon (an ear cut at a reflex corner?)";
         sum += a;
     }
-    EXPECT_NEAR(sum, area, 1e-9 * std::abs(area));
+    EXPECT_NEAR(sum, area, 1e-9 * std::abs(area)) << polygon << ": the triangles add up to area " << sum
+                                                  << ", expected the polygon's " << area
+                                                  << " (overlapping or missing triangles)";
     glm::dvec2 lo = p[0], hi = p[0];
     for (const glm::dvec2 q : p) lo = glm::min(lo, q), hi = glm::max(hi, q);
     // Steps and offsets that no corner or edge of the test outlines lines up with.
@@ -94,8 +106,9 @@ void expect_exact_cover(const Outline& p, const std::vector<PolygonTriangle>& tr
             inner += in;
             wrong += covered != (in ? 1 : 0);
         }
-    EXPECT_GT(inner, 50);
-    EXPECT_EQ(wrong, 0) << "grid points covered twice, or not at all, or outside the polygon";
+    EXPECT_GT(inner, 50) << polygon << ": only " << inner << " of the test's grid points lie inside it";
+    EXPECT_EQ(wrong, 0) << polygon << ": " << wrong << " of " << inner
+                        << " grid points covered twice, or not at all, or outside the polygon";
 }
 
 Outline reversed(Outline p) { return {p.rbegin(), p.rend()}; }
@@ -137,15 +150,21 @@ TEST(Triangulation, ConvexPolygonIsTheFanAroundItsFirstCorner) {
     motor::test::points(1);
     Outline hexagon;
     for (int i = 0; i < 6; ++i) hexagon.push_back({std::cos(i * pi / 3), std::sin(i * pi / 3)});
-    for (const Outline& p : {hexagon, reversed(hexagon)}) {
+    for (const bool reverse : {false, true}) {
+        const Outline p = reverse ? reversed(hexagon) : hexagon;
         const std::vector<PolygonTriangle> t = triangulate(p);
-        ASSERT_EQ(t.size(), 4u);
-        for (int i = 0; i < 4; ++i) EXPECT_EQ(t[i], (PolygonTriangle{0, i + 1, i + 2}));
+        const char* winding = reverse ? "clockwise" : "counter-clockwise";
+        ASSERT_EQ(t.size(), 4u) << "the " << winding << " hexagon gives " << t.size() << " triangles, expected 4";
+        for (int i = 0; i < 4; ++i)
+            EXPECT_EQ(t[i], (PolygonTriangle{0, i + 1, i + 2}))
+                << "the " << winding << " hexagon: triangle " << i << " is (" << t[i][0] << ", " << t[i][1] << ", "
+                << t[i][2] << "), expected the fan (0, " << i + 1 << ", " << i + 2 << ")";
         expect_exact_cover(p, t);
     }
     std::vector<PolygonTriangle> fan;
     motor::fan_triangles(3, fan);
-    EXPECT_EQ(fan, (std::vector<PolygonTriangle>{{0, 1, 2}}));
+    EXPECT_EQ(fan, (std::vector<PolygonTriangle>{{0, 1, 2}}))
+        << "fan_triangles(3) gives " << fan.size() << " triangles, expected the one (0, 1, 2)";
 }
 
 // Concave polygons, both windings, in two planes: an L, a five-pointed star, a comb and a
@@ -173,7 +192,11 @@ TEST(Triangulation, CornersOnStraightEdgesLoseNoArea) {
     motor::test::points(1);
     const Outline square = {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}};
     const std::vector<PolygonTriangle> fan = triangulate(square);
-    for (int i = 0; i < 6; ++i) EXPECT_EQ(fan[i], (PolygonTriangle{0, i + 1, i + 2}));
+    for (int i = 0; i < 6; ++i)
+        EXPECT_EQ(fan[i], (PolygonTriangle{0, i + 1, i + 2}))
+            << "the square with a corner in the middle of each side: triangle " << i << " is (" << fan[i][0] << ", "
+            << fan[i][1] << ", " << fan[i][2] << "), expected the fan (0, " << i + 1 << ", " << i + 2
+            << "): a convex polygon fans even with corners on straight edges";
     expect_exact_cover(square, fan);
     const Outline l_shape = {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1.5, 1}, {1, 1},
                              {1, 1.5}, {1, 2}, {0, 2}, {0, 1}};
