@@ -4,6 +4,10 @@
 // chapter walks through. A starter copy has no fast renderer (it would show the answers), so
 // its program draws with render(); this file is the one place that choice is made.
 
+#include <cstddef>
+
+#include "motor/framebuffer.hpp"
+#include "motor/image.hpp"
 #include "motor/render.hpp"
 #include "motor/scene.hpp"
 
@@ -25,15 +29,19 @@ struct FrameStages {
 /// Draws frames of one scene, keeping what the next frame can reuse.
 class FrameRenderer {
 public:
-    /// `fast`: use the fast renderer when there is one; `threads`: its threads (0 = every core).
+    /// `fast`: use the fast renderer when there is one; `threads`: its threads (0 = every core);
+    /// `reshadable`: keep each frame's visibility buffer so that reshade() need not rasterise
+    /// (16 bytes a pixel: the window keeps it, --frames does not).
     /// The scene must outlive the renderer, and its meshes must not change.
-    explicit FrameRenderer(const motor::Scene& scene, bool fast = true, int threads = 0)
+    explicit FrameRenderer(const motor::Scene& scene, bool fast = true, int threads = 0, bool reshadable = true)
         : scene_(scene), fast_(fast && fast_available()) {
 #ifdef MOTOR_HAVE_FAST_RENDERER
         options_.threads = threads;
+        options_.keep_visibility = reshadable;
         if (fast_) prepared_ = motor::prepare_fast(scene);
 #else
         (void)threads;
+        (void)reshadable;
 #endif
     }
 
@@ -52,6 +60,24 @@ public:
         if (fast_) return motor::render_fast(prepared_, camera, options, target, options_, &kept_);
 #endif
         return motor::render(scene_, camera, options, target);
+    }
+
+    /// The same into the 8-bit image as it is shown or written: the fast renderer draws it
+    /// directly; render() draws a float frame, which to_image() then converts.
+    motor::RenderStats draw(int camera, const motor::RenderOptions& options, motor::Image& target) {
+#ifdef MOTOR_HAVE_FAST_RENDERER
+        if (fast_) return motor::render_fast(prepared_, camera, options, target, options_, &kept_);
+#endif
+        if (plain_.width != target.width || plain_.height != target.height)
+            plain_ = motor::Framebuffer(target.width, target.height);
+        const motor::RenderStats stats = motor::render(scene_, camera, options, plain_);
+        target = plain_.to_image();
+        return stats;
+    }
+
+    /// Bytes of the float framebuffer draw() into an image holds besides it (render() only).
+    std::size_t float_target_bytes() const {
+        return plain_.color.size() * sizeof(plain_.color[0]) + plain_.depth.size() * sizeof(plain_.depth[0]);
     }
 
     /// True when the last frame can be shaded again with new lights without rasterising.
@@ -100,6 +126,7 @@ public:
 private:
     const motor::Scene& scene_;
     bool fast_;  ///< draw() uses the fast renderer
+    motor::Framebuffer plain_;  ///< render()'s float frame when draw() fills an image
 #ifdef MOTOR_HAVE_FAST_RENDERER
     motor::FastOptions options_;
     motor::FastScene prepared_;

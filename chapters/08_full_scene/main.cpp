@@ -143,9 +143,10 @@ constexpr double max_timed_ms = 60'000.0;
 void time_frames(const motor::Scene& scene, const motor::View& view, int frames, const Timed& timed) {
     const std::size_t loaded_peak = motor::peak_resident_bytes();
     const bool phase_peak = motor::reset_peak_resident();
-    motor::Framebuffer frame(scene.width, scene.height);
+    // The image as it is written: 8-bit, what the fast renderer draws directly.
+    motor::Image frame(scene.width, scene.height);
     const motor::RenderOptions options = motor::render_options(scene);
-    chapter08::FrameRenderer renderer(scene, timed.fast, timed.threads);
+    chapter08::FrameRenderer renderer(scene, timed.fast, timed.threads, false);
     auto draw = [&] { return renderer.draw(view.camera, options, frame); };
     draw();
     std::vector<double> ms;
@@ -175,7 +176,7 @@ void time_frames(const motor::Scene& scene, const motor::View& view, int frames,
     std::printf("\n");
     std::size_t mesh = 0;
     for (const motor::SceneObject& o : scene.objects) mesh += motor::mesh_bytes(o.mesh);
-    const std::size_t framebuffer = frame.color.size() * sizeof(frame.color[0]) + frame.depth.size() * sizeof(frame.depth[0]);
+    const std::size_t framebuffer = frame.pixels.size() * sizeof(frame.pixels[0]) + renderer.float_target_bytes();
     constexpr double mb = 1024.0 * 1024.0;
     std::printf("  renderer %s, %d thread(s); mesh data %.1f MB, framebuffer %.1f MB; peak resident %.1f MB "
                 "after loading",

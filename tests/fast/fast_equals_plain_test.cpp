@@ -111,7 +111,7 @@ TEST(FastEqualsPlain, ReportSceneEveryCameraWithItsTexturedFaces) {
     for (int camera = 0; camera < 3; ++camera) {
         SCOPED_TRACE("camera " + std::to_string(camera + 1));
         motor::FastFrame frame;
-        const motor::Framebuffer a = fast_frame(fast, camera, options, 400, 400, {}, &frame);
+        const motor::Framebuffer a = fast_frame(fast, camera, options, 400, 400, motor::test::keeping(), &frame);
         EXPECT_TRUE(same_bits(a, plain_frame(scene, camera, options, 400, 400)));
         for (int y = 0; y < 400; ++y)
             for (int x = 0; x < 400; ++x) {
@@ -171,8 +171,8 @@ TEST(FastEqualsPlain, SeveralObjectsNearPlaneClippingAndOrthographic) {
             options.shading = mode;
             motor::FastFrame frame;
             motor::RenderStats fast_stats;
-            const motor::Framebuffer a = fast_frame(fast, camera, options, scene.width, scene.height, {}, &frame,
-                                                    &fast_stats);
+            const motor::Framebuffer a = fast_frame(fast, camera, options, scene.width, scene.height,
+                                                    motor::test::keeping(), &frame, &fast_stats);
             const motor::Framebuffer b = plain_frame(scene, camera, options, scene.width, scene.height);
             EXPECT_TRUE(same_bits(a, b));
             if (camera == 0) {

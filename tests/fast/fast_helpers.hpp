@@ -11,6 +11,7 @@
 
 #include "motor/fast_render.hpp"
 #include "motor/framebuffer.hpp"
+#include "motor/image.hpp"
 #include "motor/render.hpp"
 #include "motor/scene.hpp"
 #include "test_support.hpp"
@@ -33,6 +34,42 @@ inline Framebuffer fast_frame(const FastScene& scene, int camera, const RenderOp
     const RenderStats s = render_fast(scene, camera, options, target, fast, frame);
     if (stats) *stats = s;
     return target;
+}
+
+/// Options that keep the frame's visibility buffer (for reshade(), object_at(), triangle_at()).
+inline FastOptions keeping(FastOptions fast = {}) {
+    fast.keep_visibility = true;
+    return fast;
+}
+
+/// render_fast() into an 8-bit image.
+inline Image fast_image(const FastScene& scene, int camera, const RenderOptions& options, int width, int height,
+                        const FastOptions& fast = {}, FastFrame* frame = nullptr) {
+    Image target(width, height);
+    render_fast(scene, camera, options, target, fast, frame);
+    return target;
+}
+
+/// Equal pixel for pixel, with the first difference.
+inline ::testing::AssertionResult same_pixels(const Image& a, const Image& b) {
+    if (a.width != b.width || a.height != b.height)
+        return ::testing::AssertionFailure() << "sizes differ: " << a.width << "x" << a.height << " and "
+                                             << b.width << "x" << b.height;
+    long long differ = 0;
+    std::string first;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+        if (a.pixels[i] == b.pixels[i]) continue;
+        if (differ++ == 0) {
+            std::ostringstream out;
+            out << " (first at x " << i % static_cast<std::size_t>(a.width) << ", y "
+                << i / static_cast<std::size_t>(a.width) << ": " << int(a.pixels[i].r) << " " << int(a.pixels[i].g)
+                << " " << int(a.pixels[i].b) << " vs " << int(b.pixels[i].r) << " " << int(b.pixels[i].g) << " "
+                << int(b.pixels[i].b) << ")";
+            first = out.str();
+        }
+    }
+    if (differ == 0) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << differ << " pixels differ" << first;
 }
 
 /// Equal bit for bit: every colour channel and every depth key, compared as the bits of the

@@ -30,7 +30,7 @@ TEST(FastReshade, BlueLightToggledEqualsAFullRender) {
             options.shading = mode;
             motor::FastFrame frame;
             motor::Framebuffer target(400, 400);
-            motor::render_fast(fast, 0, options, target, {}, &frame);
+            motor::render_fast(fast, 0, options, target, motor::test::keeping(), &frame);
             const motor::Framebuffer with_blue = target;
             toggle_blue(scene);
             const motor::RenderStats stats = motor::reshade(fast, frame, target);
@@ -54,10 +54,34 @@ TEST(FastReshade, RefusesAFrameItCannotUse) {
     EXPECT_FALSE(empty.can_reshade());
     EXPECT_THROW(motor::reshade(fast, empty, target), motor::Error);
     motor::FastFrame frame;
-    motor::render_fast(fast, 0, motor::render_options(scene), target, {}, &frame);
+    motor::render_fast(fast, 0, motor::render_options(scene), target, motor::test::keeping(), &frame);
     EXPECT_TRUE(frame.can_reshade());
     motor::Framebuffer other(200, 200);
     EXPECT_THROW(motor::reshade(fast, frame, other), motor::Error);
     const motor::FastScene another = motor::prepare_fast(scene);
     EXPECT_THROW(motor::reshade(another, frame, target), motor::Error);
+}
+
+TEST(FastReshade, IntoTheImageAndWithoutAKeptBuffer) {
+    motor::test::points(2);
+    motor::Scene scene = motor::load_scene(asset("scenes/report.json"));
+    const motor::FastScene fast = motor::prepare_fast(scene);
+    const motor::RenderOptions options = motor::render_options(scene);
+    for (const bool keep : {true, false}) {
+        SCOPED_TRACE(keep ? "visibility kept" : "nothing kept");
+        motor::FastOptions f;
+        f.keep_visibility = keep;
+        motor::FastFrame frame;
+        motor::Image target(400, 300);
+        motor::render_fast(fast, 0, options, target, f, &frame);
+        EXPECT_EQ(frame.can_reshade(), keep);
+        toggle_blue(scene);
+        const motor::RenderStats stats = motor::reshade(fast, frame, target, f);
+        // Without the buffer, the frame is drawn again: its triangles are rasterised.
+        EXPECT_EQ(stats.drawn > 0, !keep);
+        EXPECT_TRUE(motor::test::same_pixels(target, plain_frame(scene, 0, options, 400, 300).to_image()));
+        toggle_blue(scene);
+        motor::Image wrong(300, 400);
+        EXPECT_THROW(motor::reshade(fast, frame, wrong, f), motor::Error);
+    }
 }

@@ -29,12 +29,6 @@ void Framebuffer::clear(const glm::vec3& background) {
     // END SOLUTION
 }
 
-std::uint8_t to_8bit(float value) {
-    if (!(value > 0.0f)) return 0;  // also catches NaN
-    if (value >= 1.0f) return 255;
-    return static_cast<std::uint8_t>(value * 255.0f + 0.5f);
-}
-
 Image Framebuffer::to_image() const {
     Image image(width, height);
     for (std::size_t i = 0; i < color.size(); ++i)

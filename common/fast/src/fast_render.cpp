@@ -92,8 +92,8 @@ struct ObjectFrame {
 
 constexpr std::int32_t edge_walk = -1, covered_mask = -2;
 
-/// A drawn triangle, as one band scans and shades it: copied into the bin of every band it
-/// reaches, so that a band reads its triangles front to back from one array and finds them
+/// A drawn triangle, as one tile scans and shades it: copied into the bin of every tile it
+/// reaches, so that a tile reads its triangles front to back from one array and finds them
 /// again there, still in cache, when it shades its pixels. Two cache lines.
 struct DrawnTri {
     DrawnTri() {}  // left uninitialised: every field is written when a triangle is set up
@@ -144,7 +144,7 @@ struct Face {
 /// The triangles one thread set up: a contiguous run of the frame's triangle sequence.
 struct Chunk {
     long long begin = 0, end = 0;              ///< the run, in the frame's triangle sequence
-    std::vector<std::vector<DrawnTri>> bins;   ///< per band: the drawn triangles that reach it, in order
+    std::vector<std::vector<DrawnTri>> bins;   ///< per tile: the drawn triangles that reach it, in order
     std::vector<SlowTri> slow;
     std::vector<std::int32_t> spans;           ///< the slow triangles' rows
     std::vector<Face> faces;                   ///< flat shading
@@ -178,8 +178,9 @@ struct ShadeObject {
     PhongKernel kernel;
 };
 
-/// One thread's scratch for a row: the covered pixels and the structure-of-arrays values
-/// of the shading loop.
+/// One thread's scratch: the buffers of the tile it is drawing (sized to stay in its core's
+/// L2 cache), and for one row of it the covered pixels and the structure-of-arrays values of
+/// the shading loop.
 struct RowScratch {
     std::vector<std::int32_t> x, id;
     std::vector<std::int32_t> sub_x, sub_id;
@@ -187,13 +188,24 @@ struct RowScratch {
     std::vector<float> ox, oy, oz, cr, cg, cb;
     std::vector<float> view, flag;  ///< 0 or 1: floats, so every mask of the loop is a float compare's
     std::vector<float> ndl, cs;  ///< per light, `capacity` floats each
-    std::vector<float> band_depth;  ///< the depth buffer of the band being scanned (stays in cache)
+    /// The tile's depth, colour, and (unless the frame keeps them for reshade()) its
+    /// visibility, weights and reached columns per row.
+    std::vector<float> tile_depth, tile_bx, tile_by, tile_bz;
+    std::vector<std::int32_t> tile_vis, tile_lo, tile_hi;
+    std::vector<glm::vec3> tile_color;
     int capacity = 0;
     int light_capacity = 0;
 
-    void reserve(int width, int lights, int band_rows) {
-        const std::size_t band = static_cast<std::size_t>(width) * static_cast<std::size_t>(band_rows);
-        if (band_depth.size() < band) band_depth.resize(band);
+    void reserve(int tile_size, int lights) {
+        const int width = tile_size;
+        const std::size_t tile = static_cast<std::size_t>(tile_size) * static_cast<std::size_t>(tile_size);
+        if (tile_depth.size() < tile) {
+            for (auto* v : {&tile_depth, &tile_bx, &tile_by, &tile_bz}) v->resize(tile);
+            tile_vis.resize(tile);
+            tile_color.resize(tile);
+            tile_lo.resize(static_cast<std::size_t>(tile_size));
+            tile_hi.resize(static_cast<std::size_t>(tile_size));
+        }
         if (width > capacity) {
             capacity = width;
             for (auto* v : {&x, &id, &sub_x, &sub_id}) v->resize(width);
@@ -222,21 +234,25 @@ struct FastFrameData {
     FastOptions fast;
     int width = 0, height = 0, bits = 8;
     bool perspective = true;
-    int band_rows = 16, bands = 1, threads = 1;
+    int tile_size = 64, tiles_x = 1, tiles_y = 1, tiles = 1, threads = 1;
+    bool kept = false;  ///< the frame's visibility and weights were kept (FastOptions::keep_visibility)
     std::vector<ObjectFrame> objects;
     std::vector<Chunk> chunks;
-    /// Per pixel: the drawn triangle it shows — its chunk in the high bits, its place in that
-    /// chunk's bin of the pixel's band below — or −1; valid in [row_lo, row_hi) of its row only,
+    /// Per pixel (kept frames only; otherwise the tile's own, in RowScratch): the drawn
+    /// triangle it shows — its chunk in the high bits, its place in that chunk's bin of the
+    /// pixel's tile below — or −1; valid in [row_lo, row_hi) of its row of its tile only,
     /// which is all that is cleared (as spans reach out), so that background costs nothing.
     std::vector<std::int32_t> vis;
     /// Per pixel: the weights of its triangle there, before the perspective divide, as the
     /// scan steps them (one array a corner). Written with the visibility buffer, while the
     /// triangle's planes are at hand, so that shading sets up no triangle again.
     std::vector<float> bx, by, bz;
-    std::vector<std::int32_t> row_lo, row_hi;  ///< per row: the columns any span reached
+    /// Per row and tile column (row · tiles_x + tile column): the tile's columns, counted
+    /// from its left edge, that any span reached.
+    std::vector<std::int32_t> row_lo, row_hi;
     std::vector<RowScratch> scratch;    ///< per thread
-    std::vector<long long> band_pixels, band_fragments, band_shaded, band_powf;
-    std::vector<double> band_raster_ms, band_shade_ms, band_resolve_ms;  ///< per band: thread time in each stage
+    std::vector<long long> tile_pixels, tile_fragments, tile_shaded, tile_powf;
+    std::vector<double> tile_raster_ms, tile_shade_ms, tile_resolve_ms;  ///< per tile: thread time in each stage
     FastCounts counts;
 
     static constexpr int chunk_shift = 25;
@@ -246,16 +262,18 @@ struct FastFrameData {
 
     /// The chunk of a drawn-triangle id.
     const Chunk& chunk_of(std::int32_t id) const { return chunks[static_cast<std::size_t>(id >> chunk_shift)]; }
-    /// The drawn triangle an id of band `band` names.
-    const DrawnTri& drawn(int band, std::int32_t id) const {
-        return chunk_of(id).bins[static_cast<std::size_t>(band)][static_cast<std::size_t>(id & local_mask)];
+    /// The drawn triangle an id of tile `tile` names.
+    const DrawnTri& drawn(int tile, std::int32_t id) const {
+        return chunk_of(id).bins[static_cast<std::size_t>(tile)][static_cast<std::size_t>(id & local_mask)];
     }
-    /// The drawn triangle at pixel (x, y), or null.
+    /// The drawn triangle at pixel (x, y) of a kept frame, or null.
     const DrawnTri* at(int x, int y) const {
-        if (!valid || x < 0 || y < 0 || x >= width || y >= height) return nullptr;
-        if (x < row_lo[static_cast<std::size_t>(y)] || x >= row_hi[static_cast<std::size_t>(y)]) return nullptr;
+        if (!valid || !kept || x < 0 || y < 0 || x >= width || y >= height) return nullptr;
+        const int tx = x / tile_size, local = x - tx * tile_size;
+        const std::size_t reach = static_cast<std::size_t>(y) * static_cast<std::size_t>(tiles_x) + static_cast<std::size_t>(tx);
+        if (local < row_lo[reach] || local >= row_hi[reach]) return nullptr;
         const std::int32_t id = vis[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)];
-        return id < 0 ? nullptr : &drawn(y / band_rows, id);
+        return id < 0 ? nullptr : &drawn((y / tile_size) * tiles_x + tx, id);
     }
 };
 
@@ -265,7 +283,7 @@ FastFrame::FastFrame(FastFrame&&) noexcept = default;
 FastFrame& FastFrame::operator=(FastFrame&&) noexcept = default;
 FastFrameData& FastFrame::data() { return *data_; }
 const FastFrameData& FastFrame::data() const { return *data_; }
-bool FastFrame::can_reshade() const { return data_->valid; }
+bool FastFrame::can_reshade() const { return data_->valid && data_->kept; }
 const FastCounts& FastFrame::counts() const { return data_->counts; }
 
 int FastFrame::object_at(int x, int y) const {
@@ -530,14 +548,18 @@ struct TriangleJob {
     std::vector<ShadingContext> contexts;  ///< per object, for flat shading
     RenderOptions options;
     FastOptions fast;
-    int width, height, bits, band_rows, bands;
+    int width, height, bits, tile_size, tiles_x;
     bool perspective;     ///< perspective-correct weights
     Projection projection;  ///< the projection (which depth key; the planes that cut triangles)
 };
 
-void add_to_bins(Chunk& chunk, const DrawnTri& t, int band_rows) {
-    if (t.r0 >= t.r1) return;
-    for (int b = t.r0 / band_rows; b <= (t.r1 - 1) / band_rows; ++b) chunk.bins[static_cast<std::size_t>(b)].push_back(t);
+/// Copies a drawn triangle into the bin of every tile its box of centres reaches.
+void add_to_bins(Chunk& chunk, const DrawnTri& t, const TriangleJob& job) {
+    if (t.r0 >= t.r1 || t.c0 >= t.c1) return;
+    const int size = job.tile_size;
+    for (int ty = t.r0 / size; ty <= (t.r1 - 1) / size; ++ty)
+        for (int tx = t.c0 / size; tx <= (t.c1 - 1) / size; ++tx)
+            chunk.bins[static_cast<std::size_t>(ty * job.tiles_x + tx)].push_back(t);
 }
 
 /// The face lighting of flat shading, as draw_object() computes it: light_point() at
@@ -580,7 +602,7 @@ void slow_triangle(const TriangleJob& job, int object, int t, Chunk& chunk, Edge
     }
     ++chunk.counts.slow_path;
     // The course's triangle stage decides; its fan is then set up as scan_triangle() does,
-    // and each piece's spans are kept for the bands.
+    // and each piece's spans are kept for the tiles.
     const RasterOptions& raster = job.options.raster;
     ScreenPolygon polygon;
     const TriangleOutcome outcome = clip_project_cull(clip, job.projection, {job.width, job.height}, raster, polygon);
@@ -617,12 +639,15 @@ void slow_triangle(const TriangleJob& job, int object, int t, Chunk& chunk, Edge
         SlowTri& slow = chunk.slow.emplace_back();
         slow.planes = planes_from(p, {v[0].inv_w, v[1].inv_w, v[2].inv_w}, bary, job.perspective, a);
         slow.spans = static_cast<std::int32_t>(chunk.spans.size());
+        int c0 = job.width, c1 = 0;  // the columns its spans reach: the tiles it is binned to
         for (int y = edges.y_begin; y < edges.y_end; ++y) {
             const Span span = row_span(edges, y, job.width);
             chunk.spans.push_back(span.x_begin);
             chunk.spans.push_back(span.x_end);
+            if (span.x_begin < span.x_end) c0 = std::min(c0, span.x_begin), c1 = std::max(c1, span.x_end);
         }
-        add_to_bins(chunk, d, job.band_rows);
+        d.c0 = c0, d.c1 = std::max(c0, c1);
+        add_to_bins(chunk, d, job);
     });
 }
 
@@ -776,7 +801,7 @@ MOTOR_VECTOR_CLONES void small_box_masks(const ObjectFrame::ScreenPoint* __restr
 
 /// Sets up a triangle that survived the cull pass on the fixed-point path: its covered
 /// centres when its box is small (dropping it when it covers none), its depth plane, and
-/// its copies in the bins of the bands it reaches.
+/// its copies in the bins of the tiles it reaches.
 void setup_triangle(const TriangleJob& job, const ObjectFrame& of, const FastMesh& fm, int o, int t,
                     const ClassifiedBlock& block, int j, Chunk& chunk) {
     const int bits = job.bits;
@@ -828,7 +853,7 @@ void setup_triangle(const TriangleJob& job, const ObjectFrame& of, const FastMes
         d.face = static_cast<std::int32_t>(chunk.faces.size());
         chunk.faces.push_back({o, t, flat_face(job.contexts[static_cast<std::size_t>(o)], of, fm, t)});
     }
-    add_to_bins(chunk, d, job.band_rows);
+    add_to_bins(chunk, d, job);
 }
 
 /// How many kept triangles ahead the triangle stage asks for the corners it will copy (and
@@ -872,14 +897,15 @@ int keep_survivors(ClassifiedBlock& block, int n, Chunk& chunk) {
     return count;
 }
 
-/// Culls and sets up the triangles of one chunk, in order, and bins them to bands.
+/// Culls and sets up the triangles of one chunk, in order, and bins them to tiles.
 void triangle_stage(const TriangleJob& job, Chunk& chunk) {
     chunk.slow.clear();
     chunk.spans.clear();
     chunk.faces.clear();
     chunk.stats = {};
     chunk.counts = {};
-    chunk.bins.resize(static_cast<std::size_t>(job.bands));
+    chunk.bins.resize(static_cast<std::size_t>(job.tiles_x) *
+                      static_cast<std::size_t>((job.height + job.tile_size - 1) / job.tile_size));
     for (auto& bin : chunk.bins) bin.clear();
     EdgeBuffer edges;
     ClassifiedBlock classified;
@@ -991,13 +1017,22 @@ inline void for_each_span(const DrawnTri& t, const Chunk& chunk, int bits, int y
 
 // ---- shading ----------------------------------------------------------------------------------
 
+/// One row of a tile as shading reads and writes it, indexed by the column in the tile: the
+/// weights the scan stored, and the colours.
+struct TileRow {
+    const float* bx;
+    const float* by;
+    const float* bz;
+    glm::vec3* color;
+};
+
 /// The weights of the triangle seen at pixel `at` of the frame, as scan_triangle() hands
 /// them to its fragment: stepped from the span's start (stored by the scan), then divided
 /// by their sum for perspective-correct weights: raster.hpp's fragment_weights(), written
 /// out, because calling it changed GCC's inlining in the shading loops (callgrind: 1.9 M more
 /// instructions in shade_list over 3 frames of the 69k bunny).
-inline glm::vec3 stored_weights(const FastFrameData& F, std::size_t at, bool perspective) {
-    const glm::vec3 b(F.bx[at], F.by[at], F.bz[at]);
+inline glm::vec3 stored_weights(const TileRow& row, std::size_t at, bool perspective) {
+    const glm::vec3 b(row.bx[at], row.by[at], row.bz[at]);
     return perspective ? b / (b.x + b.y + b.z) : b;
 }
 
@@ -1237,24 +1272,24 @@ MOTOR_VECTOR_CLONES void interpolate_run(const float* __restrict P, const float*
     }
 }
 
-/// Shades pixels (x[i], row y, of band `band`) showing drawn triangles id[i] of one object;
-/// writes their clamped colours into `out` (the row of the target). The pixels of one run
-/// (the same triangle, side by side) share its corners; their weights are the ones the scan
+/// Shades pixels (columns x[i] of a row of tile `tile`) showing drawn triangles id[i] of one
+/// object; writes their clamped colours into the row's colours. The pixels of one run (the
+/// same triangle, side by side) share its corners; their weights are the ones the scan
 /// stored.
 template <ShadingMode Mode, bool Vector, class Math>
-void shade_list_as(const ShadeJob& job, const ShadeObject& so, int band, int y, int n, const std::int32_t* xs,
-                   const std::int32_t* ids, RowScratch& s, glm::vec3* out, long long& powf_calls) {
+void shade_list_as(const ShadeJob& job, const ShadeObject& so, int tile, const TileRow& row, int n,
+                   const std::int32_t* xs, const std::int32_t* ids, RowScratch& s, long long& powf_calls) {
     const FastFrameData& F = *job.frame;
     const bool textured_object = so.texture != nullptr;
     const Mesh& mesh = so.object->mesh;
     const ObjectFrame& of = *so.frame;
-    const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(F.width);
+    glm::vec3* out = row.color;
     for (int i = 0; i < n;) {
         const std::int32_t id = ids[i];
         int end = i + 1;
         while (end < n && ids[end] == id && xs[end] == xs[end - 1] + 1) ++end;
         const Chunk& chunk = F.chunk_of(id);
-        const DrawnTri& t = F.drawn(band, id);
+        const DrawnTri& t = F.drawn(tile, id);
         const Triangle* tri = (textured_object || Mode == ShadingMode::gouraud)
                                   ? &mesh.triangles[static_cast<std::size_t>(t.triangle)]
                                   : nullptr;
@@ -1271,11 +1306,11 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int band, int y, 
         if constexpr (Mode == ShadingMode::phong && Vector) {
             // A long run of an untextured face: its pixels in one vector loop.
             if (end - i >= 8 && !textured) {
-                const std::size_t at = row + static_cast<std::size_t>(xs[i]);
+                const std::size_t at = static_cast<std::size_t>(xs[i]);
                 if (job.perspective)
-                    interpolate_run<true>(P, N, &F.bx[at], &F.by[at], &F.bz[at], end - i, s, i);
+                    interpolate_run<true>(P, N, row.bx + at, row.by + at, row.bz + at, end - i, s, i);
                 else
-                    interpolate_run<false>(P, N, &F.bx[at], &F.by[at], &F.bz[at], end - i, s, i);
+                    interpolate_run<false>(P, N, row.bx + at, row.by + at, row.bz + at, end - i, s, i);
                 if (textured_object)
                     for (; i < end; ++i) {
                         const auto j = static_cast<std::size_t>(i);
@@ -1286,7 +1321,7 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int band, int y, 
             }
         }
         for (; i < end; ++i) {
-            const glm::vec3 bary = stored_weights(F, row + static_cast<std::size_t>(xs[i]), job.perspective);
+            const glm::vec3 bary = stored_weights(row, static_cast<std::size_t>(xs[i]), job.perspective);
             const glm::vec3 albedo =
                 textured ? sample(*so.texture, interpolate_uv(uv, bary), job.sampler) : glm::vec3(1.0f);
             if constexpr (Mode == ShadingMode::flat) {
@@ -1328,34 +1363,33 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int band, int y, 
     }
 }
 
-void shade_list(const ShadeJob& job, const ShadeObject& so, int band, int y, int n, const std::int32_t* xs,
-                const std::int32_t* ids, RowScratch& s, glm::vec3* out, long long& powf_calls) {
+void shade_list(const ShadeJob& job, const ShadeObject& so, int tile, const TileRow& row, int n, const std::int32_t* xs,
+                const std::int32_t* ids, RowScratch& s, long long& powf_calls) {
     // Flat and Gouraud light before the pixels (with the frame's Math there). The vector
     // loop takes exact square roots only; with fast ones Phong is illumination<FastMath>()
     // per pixel.
     switch (job.mode) {
         case ShadingMode::flat:
-            return shade_list_as<ShadingMode::flat, false, StandardMath>(job, so, band, y, n, xs, ids, s, out,
-                                                                         powf_calls);
+            return shade_list_as<ShadingMode::flat, false, StandardMath>(job, so, tile, row, n, xs, ids, s, powf_calls);
         case ShadingMode::gouraud:
-            return shade_list_as<ShadingMode::gouraud, false, StandardMath>(job, so, band, y, n, xs, ids, s, out,
+            return shade_list_as<ShadingMode::gouraud, false, StandardMath>(job, so, tile, row, n, xs, ids, s,
                                                                             powf_calls);
         case ShadingMode::phong:
             switch (job.math) {
                 case MathMode::exact:
                     if (job.specialise)
-                        return shade_list_as<ShadingMode::phong, true, StandardMath>(job, so, band, y, n, xs, ids, s,
-                                                                                     out, powf_calls);
-                    return shade_list_as<ShadingMode::phong, false, StandardMath>(job, so, band, y, n, xs, ids, s,
-                                                                                  out, powf_calls);
+                        return shade_list_as<ShadingMode::phong, true, StandardMath>(job, so, tile, row, n, xs, ids, s,
+                                                                                     powf_calls);
+                    return shade_list_as<ShadingMode::phong, false, StandardMath>(job, so, tile, row, n, xs, ids, s,
+                                                                                  powf_calls);
                 case MathMode::fast_pow:
                     if (job.specialise)
-                        return shade_list_as<ShadingMode::phong, true, FastPowMath>(job, so, band, y, n, xs, ids, s,
-                                                                                    out, powf_calls);
-                    return shade_list_as<ShadingMode::phong, false, FastPowMath>(job, so, band, y, n, xs, ids, s,
-                                                                                 out, powf_calls);
+                        return shade_list_as<ShadingMode::phong, true, FastPowMath>(job, so, tile, row, n, xs, ids, s,
+                                                                                    powf_calls);
+                    return shade_list_as<ShadingMode::phong, false, FastPowMath>(job, so, tile, row, n, xs, ids, s,
+                                                                                 powf_calls);
                 case MathMode::fast:
-                    return shade_list_as<ShadingMode::phong, false, FastMath>(job, so, band, y, n, xs, ids, s, out,
+                    return shade_list_as<ShadingMode::phong, false, FastMath>(job, so, tile, row, n, xs, ids, s,
                                                                               powf_calls);
             }
     }
@@ -1378,17 +1412,70 @@ void fill_background(glm::vec3* out, int n, const glm::vec3& background) {
     for (; i < n; ++i) out[i] = background;
 }
 
-/// Shades the covered pixels of one row from the visibility buffer; the rest get the
+/// A tile being drawn: its pixels [x0, x0 + w) × [y0, y0 + h) and its buffers. Depth and
+/// colour are the thread's own (row j, column i at j·w + i); the visibility, the weights and
+/// the columns each row reached are the thread's own too, or the frame's when it keeps them
+/// for reshade() (row j, column i at j·stride + i, the reached columns at j·reach_stride).
+struct TileView {
+    int tile = 0, x0 = 0, y0 = 0, w = 0, h = 0;
+    float* depth = nullptr;
+    glm::vec3* color = nullptr;
+    std::int32_t* vis = nullptr;
+    float* bx = nullptr;
+    float* by = nullptr;
+    float* bz = nullptr;
+    std::size_t stride = 0;
+    std::int32_t* lo = nullptr;
+    std::int32_t* hi = nullptr;
+    std::size_t reach_stride = 1;
+
+    /// Row j's weights and colours.
+    TileRow row(int j) const {
+        const std::size_t at = static_cast<std::size_t>(j) * stride;
+        return {bx + at, by + at, bz + at, color + static_cast<std::size_t>(j) * static_cast<std::size_t>(w)};
+    }
+    /// Row j's first reached column.
+    std::int32_t& lo_of(int j) const { return lo[static_cast<std::size_t>(j) * reach_stride]; }
+    /// Row j's end of reached columns.
+    std::int32_t& hi_of(int j) const { return hi[static_cast<std::size_t>(j) * reach_stride]; }
+};
+
+/// The buffers of `tile`: the thread's scratch, or the frame's own where it keeps them.
+TileView tile_view(FastFrameData& F, RowScratch& s, int tile) {
+    TileView v;
+    v.tile = tile;
+    const int tx = tile % F.tiles_x, ty = tile / F.tiles_x;
+    v.x0 = tx * F.tile_size, v.y0 = ty * F.tile_size;
+    v.w = std::min(F.tile_size, F.width - v.x0), v.h = std::min(F.tile_size, F.height - v.y0);
+    v.depth = s.tile_depth.data();
+    v.color = s.tile_color.data();
+    if (F.kept) {
+        const std::size_t at = static_cast<std::size_t>(v.y0) * static_cast<std::size_t>(F.width) + static_cast<std::size_t>(v.x0);
+        v.vis = F.vis.data() + at, v.bx = F.bx.data() + at, v.by = F.by.data() + at, v.bz = F.bz.data() + at;
+        v.stride = static_cast<std::size_t>(F.width);
+        const std::size_t reach = static_cast<std::size_t>(v.y0) * static_cast<std::size_t>(F.tiles_x) + static_cast<std::size_t>(tx);
+        v.lo = F.row_lo.data() + reach, v.hi = F.row_hi.data() + reach;
+        v.reach_stride = static_cast<std::size_t>(F.tiles_x);
+    } else {
+        v.vis = s.tile_vis.data(), v.bx = s.tile_bx.data(), v.by = s.tile_by.data(), v.bz = s.tile_bz.data();
+        v.stride = static_cast<std::size_t>(v.w);
+        v.lo = s.tile_lo.data(), v.hi = s.tile_hi.data();
+        v.reach_stride = 1;
+    }
+    return v;
+}
+
+/// Shades the covered pixels of row j of a tile from its visibility buffer; the rest get the
 /// background.
-void shade_row(const ShadeJob& job, const std::vector<ShadeObject>& objects, int y, const glm::vec3& background,
-               RowScratch& s, glm::vec3* out, long long& covered, long long& powf_calls) {
+void shade_row(const ShadeJob& job, const std::vector<ShadeObject>& objects, const TileView& T, int j,
+               const glm::vec3& background, RowScratch& s, long long& covered, long long& powf_calls) {
     const FastFrameData& F = *job.frame;
-    const int band = y / F.band_rows;
-    const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(F.width);
-    const std::int32_t* vis = F.vis.data() + row;
-    const int lo = F.row_lo[static_cast<std::size_t>(y)], hi = std::max(lo, F.row_hi[static_cast<std::size_t>(y)]);
+    const TileRow row = T.row(j);
+    glm::vec3* out = row.color;
+    const std::int32_t* vis = T.vis + static_cast<std::size_t>(j) * T.stride;
+    const int lo = T.lo_of(j), hi = std::max(lo, T.hi_of(j));
     fill_background(out, lo, background);
-    fill_background(out + hi, F.width - hi, background);
+    fill_background(out + hi, T.w - hi, background);
     int n = 0;
     for (int x = lo; x < hi; ++x) {
         const std::int32_t id = vis[x];
@@ -1403,21 +1490,19 @@ void shade_row(const ShadeJob& job, const std::vector<ShadeObject>& objects, int
     covered += n;
     if (n == 0) return;
     if (objects.size() == 1) {
-        shade_list(job, objects[0], band, y, n, s.x.data(), s.id.data(), s, out, powf_calls);
+        shade_list(job, objects[0], T.tile, row, n, s.x.data(), s.id.data(), s, powf_calls);
         return;
     }
     for (std::size_t o = 0; o < objects.size(); ++o) {
         int m = 0;
         for (int i = 0; i < n; ++i) {
-            const auto j = static_cast<std::size_t>(i);
-            if (F.drawn(band, s.id[j]).object != static_cast<std::int32_t>(o)) continue;
-            s.sub_x[static_cast<std::size_t>(m)] = s.x[j];
-            s.sub_id[static_cast<std::size_t>(m)] = s.id[j];
+            const auto k = static_cast<std::size_t>(i);
+            if (F.drawn(T.tile, s.id[k]).object != static_cast<std::int32_t>(o)) continue;
+            s.sub_x[static_cast<std::size_t>(m)] = s.x[k];
+            s.sub_id[static_cast<std::size_t>(m)] = s.id[k];
             ++m;
         }
-        if (m > 0)
-            shade_list(job, objects[o], band, y, m, s.sub_x.data(), s.sub_id.data(), s, out,
-                       powf_calls);
+        if (m > 0) shade_list(job, objects[o], T.tile, row, m, s.sub_x.data(), s.sub_id.data(), s, powf_calls);
     }
 }
 
@@ -1538,30 +1623,30 @@ void split_by_thread_time(double wall_ms, const std::vector<double>& raster, con
     counts.resolve_ms = wall_ms * w / sum;
 }
 
-// [fast_bands]
-int choose_band_rows(const FastOptions& fast, int width, int height, int threads) {
-    if (fast.band_rows > 0) return std::min(fast.band_rows, height);
-    // Enough bands to balance the threads, each small enough that its depth, visibility
-    // and span arrays stay in the core's L2 cache while it is scanned and shaded.
-    const int by_cache = std::max(4, (256 * 1024) / (10 * width));
-    const int by_balance = std::max(4, height / (8 * threads));
-    return std::min({by_cache, by_balance, 64, height});
+// [fast_tiles]
+/// The side of a tile: FastOptions::tile_size, or the size measured best on this project's
+/// machine (docs/making_it_fast.md, section 5). A 64 × 64 tile's buffers (depth, visibility,
+/// weights, colour: 32 bytes a pixel, 128 KiB) stay in a core's L2 cache while the tile is
+/// scanned, shaded and written out, and a frame has enough tiles to keep every thread busy.
+int choose_tile_size(const FastOptions& fast) {
+    constexpr int measured_best = 64;
+    return fast.tile_size > 0 ? fast.tile_size : measured_best;
 }
-// [fast_bands]
+// [fast_tiles]
 
 /// Spans at least this long take depth_test_span().
 constexpr int long_span = 8;
 
-/// scan_triangle()'s depth test along one span of `n` pixels, as selects so that it runs as
-/// a vector loop: the depth z0 + k·dz (float steps from the span's first centre) where it is
-/// nearer, and there the triangle `id` and its weights b0 + k·db.
+/// scan_triangle()'s depth test along `n` pixels of a span, k0 steps from its first centre, as
+/// selects so that it runs as a vector loop: the depth z0 + k·dz (float steps from the span's
+/// first centre) where it is nearer, and there the triangle `id` and its weights b0 + k·db.
 MOTOR_VECTOR_CLONES void depth_test_span(float* __restrict d, std::int32_t* __restrict v, float* __restrict bx,
-                                         float* __restrict by, float* __restrict bz, int n, float z0, float dz,
+                                         float* __restrict by, float* __restrict bz, int n, int k0, float z0, float dz,
                                          std::int32_t id, glm::vec3 b0, const float (&db)[3]) {
     const float b0x = b0.x, b0y = b0.y, b0z = b0.z, dbx = db[0], dby = db[1], dbz = db[2];
 #pragma omp simd
     for (int j = 0; j < n; ++j) {
-        const float k = static_cast<float>(j);
+        const float k = static_cast<float>(k0 + j);
         const float z = z0 + dz * k;
         const bool nearer = z > d[j];
         d[j] = nearer ? z : d[j];
@@ -1594,73 +1679,73 @@ inline void clear_reached(float* d, std::int32_t* v, std::int32_t& lo, std::int3
     }
 }
 
-/// Scan-converts the triangles binned to one band, in order, into the visibility buffer (with
-/// each winning fragment's weights) and the band's depth (which stays in cache); with
-/// `forward`, shades each fragment that passes the depth test at once. Only what spans reach
-/// is cleared, as they reach it.
-void raster_band(FastFrameData& F, int band, Framebuffer& target, bool forward, const ShadeJob* job,
+/// Scan-converts the triangles binned to one tile, in order, into its visibility buffer (with
+/// each winning fragment's weights) and its depth; with `forward`, shades each fragment that
+/// passes the depth test at once. A span is cut to the tile's columns, its steps still
+/// counted from its first centre, so each pixel gets the values scan_triangle() gives it.
+/// Only what spans reach is cleared, as they reach it.
+void raster_tile(const FastFrameData& F, const TileView& T, RowScratch& s, bool forward, const ShadeJob* job,
                  const std::vector<ShadeObject>* objects, long long& fragments, long long& shaded,
                  long long& powf_calls) {
-    const int y_begin = band * F.band_rows, y_end = std::min(F.height, y_begin + F.band_rows);
-    const int width = F.width;
-    RowScratch& s = F.scratch[static_cast<std::size_t>(thread_index())];
-    float* depth = s.band_depth.data();
-    std::int32_t* vis = F.vis.data();
-    float* bxs = F.bx.data();
-    float* bys = F.by.data();
-    float* bzs = F.bz.data();
-    std::int32_t* row_lo = F.row_lo.data();
-    std::int32_t* row_hi = F.row_hi.data();
-    for (int y = y_begin; y < y_end; ++y) row_lo[y] = width, row_hi[y] = 0;
+    const int y_begin = T.y0, y_end = T.y0 + T.h, x_begin = T.x0, x_end = T.x0 + T.w;
+    for (int j = 0; j < T.h; ++j) T.lo_of(j) = T.w, T.hi_of(j) = 0;
     for (std::size_t c = 0; c < F.chunks.size(); ++c) {
         const Chunk& chunk = F.chunks[c];
-        const std::vector<DrawnTri>& bin = chunk.bins[static_cast<std::size_t>(band)];
+        const std::vector<DrawnTri>& bin = chunk.bins[static_cast<std::size_t>(T.tile)];
         const std::int32_t base = static_cast<std::int32_t>(c) << FastFrameData::chunk_shift;
         for (std::size_t index = 0; index < bin.size(); ++index) {
             const DrawnTri& t = bin[index];
             const std::int32_t id = base | static_cast<std::int32_t>(index);
             const glm::dvec2 p0 = first_corner(t, chunk, F.bits);
-            // The weight planes, set up once the triangle wins a pixel of this band.
+            // The weight planes, set up once the triangle wins a pixel of this tile.
             WeightPlanes w;
             bool have_planes = false;
             for_each_span(t, chunk, F.bits, y_begin, y_end, [&](int y, int xs, int xe) {
-                fragments += xe - xs;
-                const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
-                float* d = depth + static_cast<std::size_t>(y - y_begin) * static_cast<std::size_t>(width);
-                std::int32_t* v = vis + row;
-                clear_reached(d, v, row_lo[y], row_hi[y], xs, xe);
+                // The span's columns within the tile [la, lb), k0 steps from its first centre.
+                const int la = std::max(xs, x_begin) - x_begin, lb = std::min(xe, x_end) - x_begin;
+                if (la >= lb) return;
+                const int k0 = la + x_begin - xs;
+                fragments += lb - la;
+                const int j = y - y_begin;
+                const std::size_t at = static_cast<std::size_t>(j) * T.stride;
+                float* d = T.depth + static_cast<std::size_t>(j) * static_cast<std::size_t>(T.w);
+                std::int32_t* v = T.vis + at;
+                float* bxs = T.bx + at;
+                float* bys = T.by + at;
+                float* bzs = T.bz + at;
+                clear_reached(d, v, T.lo_of(j), T.hi_of(j), la, lb);
                 // scan_triangle(): the depth at the span's first centre in double, then float steps.
                 const double ry = y + 0.5 - p0.y, rx = xs + 0.5 - p0.x;
                 const float z0 = static_cast<float>(t.z.at(rx, ry));
-                if (!forward && xe - xs >= long_span) {
+                if (!forward && lb - la >= long_span) {
                     // A long span: the depth test and the weights in one vector loop.
                     if (!have_planes) w = planes_of(t, chunk, F.bits, F.perspective), have_planes = true;
                     const glm::vec3 b0 = w.at(rx, ry);
-                    const std::size_t at = row + static_cast<std::size_t>(xs);
-                    depth_test_span(d + xs, v + xs, bxs + at, bys + at, bzs + at, xe - xs, z0, t.zdx_f, id, b0, w.bdx);
+                    depth_test_span(d + la, v + la, bxs + la, bys + la, bzs + la, lb - la, k0, z0, t.zdx_f, id, b0,
+                                    w.bdx);
                     return;
                 }
-                int first = xe;  // the first pixel the span wins
-                for (int x = xs; x < xe; ++x) {
-                    const float z = z0 + t.zdx_f * static_cast<float>(x - xs);
+                int first = lb;  // the first pixel the span wins
+                for (int x = la; x < lb; ++x) {
+                    const float z = z0 + t.zdx_f * static_cast<float>(x + x_begin - xs);
                     if (z > d[x]) {
                         d[x] = z;
                         v[x] = id;
                         first = std::min(first, x);
                     }
                 }
-                if (first == xe) return;
+                if (first == lb) return;
                 if (!have_planes) w = planes_of(t, chunk, F.bits, F.perspective), have_planes = true;
                 // scan_triangle()'s weights: the planes at the span's first centre in double,
                 // then float steps; stored where the span won.
                 const glm::vec3 b0 = w.at(rx, ry);
                 int n = 0;
-                for (int x = first; x < xe; ++x) {
+                for (int x = first; x < lb; ++x) {
                     if (v[x] != id) continue;
-                    const float k = static_cast<float>(x - xs);
-                    bxs[row + static_cast<std::size_t>(x)] = b0.x + w.bdx[0] * k;
-                    bys[row + static_cast<std::size_t>(x)] = b0.y + w.bdx[1] * k;
-                    bzs[row + static_cast<std::size_t>(x)] = b0.z + w.bdx[2] * k;
+                    const float k = static_cast<float>(x + x_begin - xs);
+                    bxs[x] = b0.x + w.bdx[0] * k;
+                    bys[x] = b0.y + w.bdx[1] * k;
+                    bzs[x] = b0.z + w.bdx[2] * k;
                     if (forward) {
                         s.sub_x[static_cast<std::size_t>(n)] = x;
                         s.sub_id[static_cast<std::size_t>(n)] = id;
@@ -1669,54 +1754,104 @@ void raster_band(FastFrameData& F, int band, Framebuffer& target, bool forward, 
                 }
                 if (!forward) return;
                 shaded += n;
-                shade_list(*job, (*objects)[static_cast<std::size_t>(t.object)], band, y, n, s.sub_x.data(),
-                           s.sub_id.data(), s, target.color.data() + row, powf_calls);
+                shade_list(*job, (*objects)[static_cast<std::size_t>(t.object)], T.tile, T.row(j), n, s.sub_x.data(),
+                           s.sub_id.data(), s, powf_calls);
             });
         }
     }
 }
 
-/// The target's depth of a scanned band: the band's depth where spans reached, "nothing
-/// drawn" elsewhere.
-void write_band_depth(const FastFrameData& F, int band, const RowScratch& s, Framebuffer& target) {
-    const int y_begin = band * F.band_rows, y_end = std::min(F.height, y_begin + F.band_rows);
-    for (int y = y_begin; y < y_end; ++y) {
-        float* out = target.depth.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(F.width);
-        const float* d = s.band_depth.data() + static_cast<std::size_t>(y - y_begin) * static_cast<std::size_t>(F.width);
-        const int lo = F.row_lo[static_cast<std::size_t>(y)], hi = std::max(lo, F.row_hi[static_cast<std::size_t>(y)]);
-        std::fill(out, out + lo, -std::numeric_limits<float>::infinity());
-        std::copy(d + lo, d + hi, out + lo);
-        std::fill(out + hi, out + F.width, -std::numeric_limits<float>::infinity());
+/// Where a frame's pixels go: the 8-bit image as it is written, or (for the measuring tools
+/// and the tests of bit identity) a Framebuffer's float colours and depth keys.
+struct FrameOutput {
+    Rgb8* rgb = nullptr;         ///< 8-bit colours, row-major, or null
+    glm::vec3* color = nullptr;  ///< float colours, row-major, or null
+    float* depth = nullptr;      ///< depth keys, row-major, or null
+    int width = 0;
+    glm::vec3 background{0.0f};
+    Rgb8 background8{};          ///< the background as to_8bit() quantises it
+};
+
+/// Writes a finished tile to the output, once: its colours (quantised by the course's
+/// to_8bit(), as Framebuffer::to_image() does, or as floats) and, with `depth`, its depth
+/// keys where spans reached, "nothing drawn" elsewhere.
+MOTOR_VECTOR_CLONES void resolve_tile(const TileView& T, const FrameOutput& out, bool depth) {
+    for (int j = 0; j < T.h; ++j) {
+        const std::size_t at = static_cast<std::size_t>(T.y0 + j) * static_cast<std::size_t>(out.width) +
+                               static_cast<std::size_t>(T.x0);
+        const glm::vec3* __restrict c = T.color + static_cast<std::size_t>(j) * static_cast<std::size_t>(T.w);
+        if (out.rgb) {
+            Rgb8* __restrict o = out.rgb + at;
+            for (int i = 0; i < T.w; ++i) o[i] = {to_8bit(c[i].x), to_8bit(c[i].y), to_8bit(c[i].z)};
+        }
+        if (out.color) std::copy(c, c + T.w, out.color + at);
+        if (depth && out.depth) {
+            constexpr float nothing = -std::numeric_limits<float>::infinity();
+            float* o = out.depth + at;
+            const float* d = T.depth + static_cast<std::size_t>(j) * static_cast<std::size_t>(T.w);
+            const int lo = T.lo_of(j), hi = std::max(lo, T.hi_of(j));
+            std::fill(o, o + lo, nothing);
+            std::copy(d + lo, d + hi, o + lo);
+            std::fill(o + hi, o + T.w, nothing);
+        }
     }
 }
 
-/// Shades every band (in parallel) from the visibility buffer: reshade()'s pass.
-// [fast_reshade]
-void shade_bands(FastFrameData& F, const ShadeJob& job, const std::vector<ShadeObject>& objects,
-                 const glm::vec3& background, Framebuffer& target, int threads, RenderStats& stats) {
-    std::fill(F.band_pixels.begin(), F.band_pixels.end(), 0);
-    std::fill(F.band_powf.begin(), F.band_powf.end(), 0);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-    for (int band = 0; band < F.bands; ++band) {
-        RowScratch& s = F.scratch[static_cast<std::size_t>(thread_index())];
-        const int y_end = std::min(F.height, (band + 1) * F.band_rows);
-        for (int y = band * F.band_rows; y < y_end; ++y)
-            shade_row(job, objects, y, background, s,
-                      target.color.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(F.width),
-                      F.band_pixels[static_cast<std::size_t>(band)], F.band_powf[static_cast<std::size_t>(band)]);
+/// A tile no triangle reaches: the background written once, its depth "nothing drawn", and
+/// its rows marked as reaching no column (what reshade() and object_at() read of a kept frame).
+void resolve_empty_tile(const TileView& T, const FrameOutput& out) {
+    for (int j = 0; j < T.h; ++j) {
+        const std::size_t at = static_cast<std::size_t>(T.y0 + j) * static_cast<std::size_t>(out.width) +
+                               static_cast<std::size_t>(T.x0);
+        if (out.rgb) std::fill(out.rgb + at, out.rgb + at + T.w, out.background8);
+        if (out.color) fill_background(out.color + at, T.w, out.background);
+        if (out.depth) std::fill(out.depth + at, out.depth + at + T.w, -std::numeric_limits<float>::infinity());
+        T.lo_of(j) = T.w, T.hi_of(j) = 0;
     }
-    for (int band = 0; band < F.bands; ++band) {
-        stats.pixels_covered += F.band_pixels[static_cast<std::size_t>(band)];
-        F.counts.powf_calls += F.band_powf[static_cast<std::size_t>(band)];
+}
+
+/// True when no chunk binned a triangle to `tile`.
+bool tile_empty(const FastFrameData& F, int tile) {
+    for (const Chunk& c : F.chunks)
+        if (!c.bins[static_cast<std::size_t>(tile)].empty()) return false;
+    return true;
+}
+
+/// Pixels of a forward-drawn tile that something covers.
+long long covered_in_tile(const TileView& T) {
+    long long n = 0;
+    for (int j = 0; j < T.h; ++j) {
+        const float* d = T.depth + static_cast<std::size_t>(j) * static_cast<std::size_t>(T.w);
+        for (int x = T.lo_of(j); x < T.hi_of(j); ++x) n += d[x] != -std::numeric_limits<float>::infinity();
+    }
+    return n;
+}
+
+/// Shades every tile (in parallel) from the kept visibility buffer and writes its colours
+/// out: reshade()'s pass.
+// [fast_reshade]
+void shade_tiles(FastFrameData& F, const ShadeJob& job, const std::vector<ShadeObject>& objects,
+                 const FrameOutput& out, int threads, RenderStats& stats) {
+    std::fill(F.tile_pixels.begin(), F.tile_pixels.end(), 0);
+    std::fill(F.tile_powf.begin(), F.tile_powf.end(), 0);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+    for (int tile = 0; tile < F.tiles; ++tile) {
+        RowScratch& s = F.scratch[static_cast<std::size_t>(thread_index())];
+        const TileView T = tile_view(F, s, tile);
+        const auto k = static_cast<std::size_t>(tile);
+        for (int j = 0; j < T.h; ++j) shade_row(job, objects, T, j, out.background, s, F.tile_pixels[k], F.tile_powf[k]);
+        resolve_tile(T, out, false);
+    }
+    for (int tile = 0; tile < F.tiles; ++tile) {
+        stats.pixels_covered += F.tile_pixels[static_cast<std::size_t>(tile)];
+        F.counts.powf_calls += F.tile_powf[static_cast<std::size_t>(tile)];
     }
     stats.fragments_shaded = stats.pixels_covered;
 }
 // [fast_reshade]
 
-}  // namespace
-
-RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptions& options, Framebuffer& target,
-                        const FastOptions& fast, FastFrame* frame_ptr) {
+/// What render_fast() checks before it draws.
+void check_prepared(const FastScene& prepared, int camera) {
     if (!prepared.scene) throw Error("", "render_fast: the FastScene was not prepared (prepare_fast)");
     const Scene& scene = *prepared.scene;
     if (prepared.meshes.size() != scene.objects.size())
@@ -1726,58 +1861,75 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
             prepared.meshes[o].x.size() != scene.objects[o].mesh.positions.size())
             throw Error(scene.file, "render_fast: a mesh changed since prepare_fast");
     check_camera(scene, camera);
-    FastFrame local;
-    FastFrame& frame = frame_ptr ? *frame_ptr : local;
-    FastFrameData& F = frame.data();
+}
+
+/// Starts a frame: forgets the last one. True when render() must draw it instead.
+bool begin_frame(FastFrameData& F, const FastOptions& fast, const RenderOptions& options) {
     F.valid = false;
     F.counts = {};
-    const int threads = thread_count(fast);
-    F.counts.threads = threads;
-    if (!fast_path_supports(options)) {
-        F.counts.fell_back = true;
-        return render(scene, camera, options, target);
-    }
+    F.counts.threads = thread_count(fast);
+    F.counts.fell_back = !fast_path_supports(options);
+    return F.counts.fell_back;
+}
 
+/// Sizes what the frame keeps: the per-pixel record only when it is asked for (freed
+/// otherwise, so that a frame costs its tiles and its output), the tiles' counters.
+void size_frame(FastFrameData& F, const FastOptions& fast, int lights) {
+    const std::size_t pixels = static_cast<std::size_t>(F.width) * static_cast<std::size_t>(F.height);
+    F.kept = fast.keep_visibility;
+    if (F.kept) {
+        F.vis.resize(pixels);
+        F.bx.resize(pixels);
+        F.by.resize(pixels);
+        F.bz.resize(pixels);
+        F.row_lo.assign(static_cast<std::size_t>(F.height) * static_cast<std::size_t>(F.tiles_x), 0);
+        F.row_hi.assign(static_cast<std::size_t>(F.height) * static_cast<std::size_t>(F.tiles_x), 0);
+    } else {
+        for (auto* v : {&F.vis, &F.row_lo, &F.row_hi}) std::vector<std::int32_t>().swap(*v);
+        for (auto* v : {&F.bx, &F.by, &F.bz}) std::vector<float>().swap(*v);
+    }
+    F.scratch.resize(static_cast<std::size_t>(F.threads));
+    for (RowScratch& s : F.scratch) s.reserve(F.tile_size, lights);
+    const auto tiles = static_cast<std::size_t>(F.tiles);
+    for (auto* v : {&F.tile_pixels, &F.tile_fragments, &F.tile_shaded, &F.tile_powf}) v->assign(tiles, 0);
+    for (auto* v : {&F.tile_raster_ms, &F.tile_shade_ms, &F.tile_resolve_ms}) v->assign(tiles, 0.0);
+}
+
+/// The fast path of a frame of width × height pixels into `out`.
+RenderStats draw_fast(const FastScene& prepared, int camera, const RenderOptions& options, int width, int height,
+                      FrameOutput out, const FastOptions& fast, FastFrameData& F) {
+    const Scene& scene = *prepared.scene;
+    if (width < 1 || height < 1)
+        throw Error(scene.file, "render_fast: the target is " + std::to_string(width) + "x" + std::to_string(height) +
+                                    " pixels (it needs at least one)");
+    const int threads = F.counts.threads;
     RenderStats stats;
     const Stopwatch total;
     Stopwatch stage;
     const SceneCamera& cam = scene.cameras[static_cast<std::size_t>(camera)];
     Projection projection = cam.projection;
-    projection.aspect = static_cast<float>(target.width) / static_cast<float>(target.height);
+    projection.aspect = static_cast<float>(width) / static_cast<float>(height);
     const glm::mat4 camera_to_clip = projection_matrix(projection);
+    out.width = width;
+    out.background = scene.background;
+    out.background8 = {to_8bit(scene.background.x), to_8bit(scene.background.y), to_8bit(scene.background.z)};
 
     F.scene = &prepared;
     F.camera = camera;
     F.options = options;
     F.fast = fast;
-    F.width = target.width;
-    F.height = target.height;
+    F.width = width;
+    F.height = height;
     F.bits = std::min(options.raster.subpixel_bits, max_subpixel_bits);
     F.perspective = options.raster.interpolation == Interpolation::perspective;
     F.threads = threads;
-    F.band_rows = choose_band_rows(fast, target.width, target.height, threads);
-    F.bands = (target.height + F.band_rows - 1) / F.band_rows;
-    F.counts.bands = F.bands;
-    const std::size_t pixels = static_cast<std::size_t>(target.width) * static_cast<std::size_t>(target.height);
-    F.vis.resize(pixels);
-    F.bx.resize(pixels);
-    F.by.resize(pixels);
-    F.bz.resize(pixels);
-    target.depth.resize(pixels);
-    target.color.resize(pixels);
-    F.scratch.resize(static_cast<std::size_t>(threads));
-    for (RowScratch& s : F.scratch) {
-        s.reserve(target.width, static_cast<int>(scene.lighting.lights.size()), F.band_rows);
-    }
-    F.row_lo.assign(static_cast<std::size_t>(target.height), 0);
-    F.row_hi.assign(static_cast<std::size_t>(target.height), 0);
-    F.band_pixels.assign(static_cast<std::size_t>(F.bands), 0);
-    F.band_fragments.assign(static_cast<std::size_t>(F.bands), 0);
-    F.band_shaded.assign(static_cast<std::size_t>(F.bands), 0);
-    F.band_powf.assign(static_cast<std::size_t>(F.bands), 0);
-    F.band_raster_ms.assign(static_cast<std::size_t>(F.bands), 0.0);
-    F.band_shade_ms.assign(static_cast<std::size_t>(F.bands), 0.0);
-    F.band_resolve_ms.assign(static_cast<std::size_t>(F.bands), 0.0);
+    F.tile_size = choose_tile_size(fast);
+    F.tiles_x = (width + F.tile_size - 1) / F.tile_size;
+    F.tiles_y = (height + F.tile_size - 1) / F.tile_size;
+    F.tiles = F.tiles_x * F.tiles_y;
+    F.counts.tiles = F.tiles;
+    F.counts.tile_size = F.tile_size;
+    size_frame(F, fast, static_cast<int>(scene.lighting.lights.size()));
 
     // Vertices: every object's, once, on every thread.
     F.objects.resize(scene.objects.size());
@@ -1812,11 +1964,11 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
             for (long long b = 0; b < blocks; ++b) {
                 const std::size_t begin = static_cast<std::size_t>(b) * 4096, end = std::min(n, begin + 4096);
                 if (projection.kind == ProjectionKind::perspective)
-                    transform_vertices<true>(m, of.model_to_camera, camera_to_clip, static_cast<float>(target.width),
-                                             static_cast<float>(target.height), scale, begin, end, of);
+                    transform_vertices<true>(m, of.model_to_camera, camera_to_clip, static_cast<float>(F.width),
+                                             static_cast<float>(F.height), scale, begin, end, of);
                 else
-                    transform_vertices<false>(m, of.model_to_camera, camera_to_clip, static_cast<float>(target.width),
-                                              static_cast<float>(target.height), scale, begin, end, of);
+                    transform_vertices<false>(m, of.model_to_camera, camera_to_clip, static_cast<float>(F.width),
+                                              static_cast<float>(F.height), scale, begin, end, of);
                 for (std::size_t i = begin; i < end; ++i) slow += of.screen[i].fast != fast_vertex;
             }
 #pragma omp for schedule(static)
@@ -1854,8 +2006,8 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
         F.chunks[static_cast<std::size_t>(c)].begin = triangles * c / chunk_count;
         F.chunks[static_cast<std::size_t>(c)].end = triangles * (c + 1) / chunk_count;
     }
-    TriangleJob job{&scene, &prepared, &F.objects, {}, options, fast, target.width, target.height,
-                    F.bits, F.band_rows, F.bands, F.perspective, projection};
+    TriangleJob job{&scene, &prepared, &F.objects, {}, options, fast, F.width, F.height,
+                    F.bits, F.tile_size, F.tiles_x, F.perspective, projection};
     for (const ShadeObject& so : objects) job.contexts.push_back(so.context);
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
     for (int c = 0; c < chunk_count; ++c) triangle_stage(job, F.chunks[static_cast<std::size_t>(c)]);
@@ -1874,89 +2026,105 @@ RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptio
     }
 
     F.counts.triangle_ms = stage.ms();
+
     // [fast_visibility_buffer]
-    // Bands: scan-convert, then shade each visible pixel once.
+    // Tiles, as threads come free: scan-convert, then shade each visible pixel once, then
+    // write the tile out.
     const ShadeJob shade_job{&F, options.shading, options.specular, options.sampler, fast.specialise, F.perspective,
                              fast.math};
     const bool forward = !fast.visibility_buffer;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-    for (int band = 0; band < F.bands; ++band) {
-        long long fragments = 0, shaded = 0, powf_calls = 0;
+    for (int tile = 0; tile < F.tiles; ++tile) {
+        RowScratch& s = F.scratch[static_cast<std::size_t>(thread_index())];
+        const TileView T = tile_view(F, s, tile);
+        const auto k = static_cast<std::size_t>(tile);
         Stopwatch part;
-        if (forward) {
-            const int y_begin = band * F.band_rows, y_end = std::min(F.height, y_begin + F.band_rows);
-            fill_background(target.color.data() + static_cast<std::ptrdiff_t>(y_begin) * F.width, (y_end - y_begin) * F.width,
-                            scene.background);
+        if (tile_empty(F, tile)) {
+            resolve_empty_tile(T, out);
+            F.tile_resolve_ms[k] = part.ms();
+            continue;
         }
-        raster_band(F, band, target, forward, &shade_job, &objects, fragments, shaded, powf_calls);
-        F.band_raster_ms[static_cast<std::size_t>(band)] = part.ms();
+        long long fragments = 0, shaded = 0, powf_calls = 0, covered = 0;
+        if (forward) fill_background(T.color, T.w * T.h, scene.background);
+        raster_tile(F, T, s, forward, &shade_job, &objects, fragments, shaded, powf_calls);
+        F.tile_raster_ms[k] = part.ms();
         part.restart();
-        write_band_depth(F, band, F.scratch[static_cast<std::size_t>(thread_index())], target);
-        F.band_resolve_ms[static_cast<std::size_t>(band)] = part.ms();
+        if (forward) covered = covered_in_tile(T);
+        else
+            for (int j = 0; j < T.h; ++j) shade_row(shade_job, objects, T, j, scene.background, s, covered, powf_calls);
+        F.tile_shade_ms[k] = part.ms();
         part.restart();
-        F.band_fragments[static_cast<std::size_t>(band)] = fragments;
-        F.band_shaded[static_cast<std::size_t>(band)] = shaded;
-        F.band_powf[static_cast<std::size_t>(band)] = powf_calls;
-        if (!forward) {
-            RowScratch& s = F.scratch[static_cast<std::size_t>(thread_index())];
-            long long covered = 0;
-            powf_calls = 0;
-            for (int y = band * F.band_rows; y < std::min(F.height, (band + 1) * F.band_rows); ++y)
-                shade_row(shade_job, objects, y, scene.background, s,
-                          target.color.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(F.width),
-                          covered, powf_calls);
-            F.band_pixels[static_cast<std::size_t>(band)] = covered;
-            F.band_powf[static_cast<std::size_t>(band)] = powf_calls;
-            F.band_shade_ms[static_cast<std::size_t>(band)] = part.ms();
-        }
+        resolve_tile(T, out, true);
+        F.tile_resolve_ms[k] = part.ms();
+        F.tile_fragments[k] = fragments;
+        F.tile_shaded[k] = shaded;
+        F.tile_powf[k] = powf_calls;
+        F.tile_pixels[k] = covered;
     }
     // [fast_visibility_buffer]
-    for (int band = 0; band < F.bands; ++band) {
-        stats.fragments += F.band_fragments[static_cast<std::size_t>(band)];
-        F.counts.powf_calls += F.band_powf[static_cast<std::size_t>(band)];
-        if (forward) stats.fragments_shaded += F.band_shaded[static_cast<std::size_t>(band)];
-        else stats.pixels_covered += F.band_pixels[static_cast<std::size_t>(band)];
+    for (int tile = 0; tile < F.tiles; ++tile) {
+        const auto k = static_cast<std::size_t>(tile);
+        stats.fragments += F.tile_fragments[k];
+        F.counts.powf_calls += F.tile_powf[k];
+        stats.pixels_covered += F.tile_pixels[k];
+        if (forward) stats.fragments_shaded += F.tile_shaded[k];
     }
-    if (forward) {
-        for (const float d : target.depth)
-            if (d != -std::numeric_limits<float>::infinity()) ++stats.pixels_covered;
-    } else {
-        stats.fragments_shaded = stats.pixels_covered;
-    }
+    if (!forward) stats.fragments_shaded = stats.pixels_covered;
     stats.times.raster_ms = stage.ms();
     F.counts.band_ms = stats.times.raster_ms - F.counts.triangle_ms;
     stats.times.total_ms = total.ms();
     F.counts.vertex_ms = stats.times.vertex_ms;
     F.counts.bin_ms = F.counts.triangle_ms;
-    split_by_thread_time(F.counts.band_ms, F.band_raster_ms, F.band_shade_ms, F.band_resolve_ms, F.counts);
+    split_by_thread_time(F.counts.band_ms, F.tile_raster_ms, F.tile_shade_ms, F.tile_resolve_ms, F.counts);
     F.valid = true;
     return stats;
 }
 
-RenderStats render_fast(const Scene& scene, int camera, const RenderOptions& options, Framebuffer& target,
-                        const FastOptions& fast) {
-    const FastScene prepared = prepare_fast(scene);
-    return render_fast(prepared, camera, options, target, fast, nullptr);
+/// The output of a Framebuffer: float colours and depth keys.
+FrameOutput output_of(Framebuffer& target) {
+    const std::size_t pixels = static_cast<std::size_t>(target.width) * static_cast<std::size_t>(std::max(target.height, 0));
+    target.color.resize(pixels);
+    target.depth.resize(pixels);
+    FrameOutput out;
+    out.color = target.color.data();
+    out.depth = target.depth.data();
+    return out;
 }
 
-RenderStats reshade(const FastScene& prepared, FastFrame& frame, Framebuffer& target, const FastOptions& fast) {
+/// The output of an 8-bit image.
+FrameOutput output_of(Image& target) {
+    const std::size_t pixels = static_cast<std::size_t>(std::max(target.width, 0)) * static_cast<std::size_t>(std::max(target.height, 0));
+    target.pixels.resize(pixels);
+    FrameOutput out;
+    out.rgb = target.pixels.data();
+    return out;
+}
+
+/// Shades the last frame again (reshade()), or draws it again where it kept no record.
+template <class Target>
+RenderStats reshade_into(const FastScene& prepared, FastFrame& frame, Target& target, std::size_t pixels,
+                         const FastOptions& fast) {
     FastFrameData& F = frame.data();
     const FastFrameData& cF = F;
     if (!cF.valid) throw Error("", "reshade: the frame has no visibility buffer (draw it with render_fast first)");
     if (cF.scene != &prepared || !prepared.scene)
         throw Error("", "reshade: the frame was drawn from another FastScene");
     if (target.width != cF.width || target.height != cF.height ||
-        target.color.size() != static_cast<std::size_t>(cF.width) * static_cast<std::size_t>(cF.height))
+        pixels != static_cast<std::size_t>(cF.width) * static_cast<std::size_t>(cF.height))
         throw Error("", "reshade: the target is not the size of the frame");
+    if (!cF.kept) {
+        // Nothing kept to shade from: the whole frame again, with the frame's own options.
+        const int camera = cF.camera;
+        const RenderOptions options = cF.options;
+        return render_fast(prepared, camera, options, target, fast, &frame);
+    }
     const Scene& scene = *prepared.scene;
     check_camera(scene, F.camera);
     RenderStats stats;
     const Stopwatch total;
     const int threads = thread_count(fast);
     if (static_cast<int>(F.scratch.size()) < threads) F.scratch.resize(static_cast<std::size_t>(threads));
-    for (RowScratch& s : F.scratch) {
-        s.reserve(F.width, static_cast<int>(scene.lighting.lights.size()), F.band_rows);
-    }
+    for (RowScratch& s : F.scratch) s.reserve(F.tile_size, static_cast<int>(scene.lighting.lights.size()));
     F.counts.powf_calls = 0;
     const SceneCamera& cam = scene.cameras[static_cast<std::size_t>(F.camera)];
     for (ObjectFrame& of : F.objects) of.math = fast.math;  // this call's, as a full frame with `fast` would
@@ -1979,10 +2147,53 @@ RenderStats reshade(const FastScene& prepared, FastFrame& frame, Framebuffer& ta
     const Stopwatch shading;
     const ShadeJob job{&F, F.options.shading, F.options.specular, F.options.sampler, fast.specialise, F.perspective,
                        fast.math};
-    shade_bands(F, job, objects, scene.background, target, threads, stats);
+    FrameOutput out = output_of(target);
+    out.width = F.width;
+    out.background = scene.background;
+    out.background8 = {to_8bit(scene.background.x), to_8bit(scene.background.y), to_8bit(scene.background.z)};
+    shade_tiles(F, job, objects, out, threads, stats);
     stats.times.raster_ms = shading.ms();
     stats.times.total_ms = total.ms();
     return stats;
+}
+
+}  // namespace
+
+RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptions& options, Framebuffer& target,
+                        const FastOptions& fast, FastFrame* frame_ptr) {
+    check_prepared(prepared, camera);
+    FastFrame local;
+    FastFrameData& F = (frame_ptr ? *frame_ptr : local).data();
+    if (begin_frame(F, fast, options)) return render(*prepared.scene, camera, options, target);
+    return draw_fast(prepared, camera, options, target.width, target.height, output_of(target), fast, F);
+}
+
+RenderStats render_fast(const FastScene& prepared, int camera, const RenderOptions& options, Image& target,
+                        const FastOptions& fast, FastFrame* frame_ptr) {
+    check_prepared(prepared, camera);
+    FastFrame local;
+    FastFrameData& F = (frame_ptr ? *frame_ptr : local).data();
+    if (begin_frame(F, fast, options)) {
+        Framebuffer plain(target.width, target.height);
+        const RenderStats stats = render(*prepared.scene, camera, options, plain);
+        target = plain.to_image();
+        return stats;
+    }
+    return draw_fast(prepared, camera, options, target.width, target.height, output_of(target), fast, F);
+}
+
+RenderStats render_fast(const Scene& scene, int camera, const RenderOptions& options, Framebuffer& target,
+                        const FastOptions& fast) {
+    const FastScene prepared = prepare_fast(scene);
+    return render_fast(prepared, camera, options, target, fast, nullptr);
+}
+
+RenderStats reshade(const FastScene& prepared, FastFrame& frame, Framebuffer& target, const FastOptions& fast) {
+    return reshade_into(prepared, frame, target, target.color.size(), fast);
+}
+
+RenderStats reshade(const FastScene& prepared, FastFrame& frame, Image& target, const FastOptions& fast) {
+    return reshade_into(prepared, frame, target, target.pixels.size(), fast);
 }
 
 }  // namespace motor

@@ -56,6 +56,11 @@ struct Framebuffer {
 };
 
 /// Converts one linear channel value to 8 bits: clamp to [0, 1], round to nearest, NaN → 0.
-std::uint8_t to_8bit(float value);
+/// Inline, so that the fast renderer's write-out loop calls it on every pixel of its tiles.
+inline std::uint8_t to_8bit(float value) {
+    if (!(value > 0.0f)) return 0;  // also catches NaN
+    if (value >= 1.0f) return 255;
+    return static_cast<std::uint8_t>(value * 255.0f + 0.5f);
+}
 
 }  // namespace motor

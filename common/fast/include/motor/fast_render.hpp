@@ -16,9 +16,12 @@
 ///     texture or not and the light count, and vectorises it; powf(), whose vector versions
 ///     round differently, is called only where its term can change the sum (elsewhere the
 ///     term is provably below half an ulp of the colour, so adding it changes nothing).
-///   - Splits the rows into bands, bins the triangles to bands, and runs bands on all cores
-///     (OpenMP); each pixel sees its triangles in mesh order, so the image does not depend
-///     on the thread count.
+///   - Cuts the image into square tiles whose buffers stay in a core's L2 cache, bins the
+///     triangles to tiles, and draws the tiles on all cores as threads come free (OpenMP);
+///     each pixel sees its triangles in mesh order, so the image does not depend on the
+///     thread count or the tile size.
+///   - Writes each finished tile once, at the output's final precision: an 8-bit image,
+///     quantised by to_8bit() (a Framebuffer's floats only where a caller asks for them).
 /// Everything else is the course's own functions, called, not copied: the model matrix, the
 /// normal matrix, glm's products, to_screen() (the divide, the viewport, the depth key),
 /// safe_normalize(), clipping, the planes of screen_plane(), face_normal() and
@@ -49,6 +52,7 @@
 
 #include "motor/fast_math.hpp"
 #include "motor/framebuffer.hpp"
+#include "motor/image.hpp"
 #include "motor/render.hpp"
 #include "motor/scene.hpp"
 
@@ -70,7 +74,11 @@ struct FastOptions {
     bool cull_small = true;         ///< drop triangles whose bounding box holds no pixel centre
     bool visibility_buffer = true;  ///< shade each visible pixel once; false: every fragment that passes the depth test
     bool specialise = true;         ///< compile-time specialised, vectorised shading; false: phong_model() per pixel
-    int band_rows = 0;              ///< rows per band; 0 = chosen from the image size and thread count
+    int tile_size = 0;              ///< the side of a square tile, in pixels; 0 = the measured best (64)
+    /// Keep the frame's visibility buffer and weights (16 bytes a pixel) after it is drawn,
+    /// for reshade() to shade from and for object_at() and triangle_at(). Off, the frame
+    /// keeps only its tiles' buffers, and reshade() draws the whole frame again.
+    bool keep_visibility = false;
     /// The square roots and powers of the illumination model. Anything but exact draws a
     /// different image from render()'s: illumination() (shading.hpp) with FastPowMath or
     /// FastMath (fast_math.hpp), everywhere the model is evaluated. Phong shading with
@@ -121,7 +129,7 @@ struct FastCounts {
     long long slow_path = 0;       ///< triangles clipped or too large for the fixed-point path
     long long powf_calls = 0;      ///< pixels whose highlight needed powf()
     double triangle_ms = 0;        ///< of RenderStats' raster_ms: culling, setting up and binning triangles
-    double band_ms = 0;            ///< of RenderStats' raster_ms: scanning and shading the bands
+    double band_ms = 0;            ///< of RenderStats' raster_ms: scanning, shading and writing out the tiles
     /// Where the frame's wall-clock time went, stage by stage (they add up to about
     /// RenderStats' total_ms). The stages that run side by side on the threads (raster,
     /// shade, resolve) share the wall time of their pass in proportion to the time the
@@ -132,7 +140,8 @@ struct FastCounts {
     double shade_ms = 0;    ///< shading the visible pixels
     double resolve_ms = 0;  ///< clearing and writing out the output image (colour, background, depth)
     int threads = 1;               ///< threads used
-    int bands = 1;                 ///< row bands
+    int tiles = 1;                 ///< square tiles
+    int tile_size = 0;             ///< their side, in pixels
     bool fell_back = false;        ///< the options were drawn by render() instead
 };
 
@@ -156,9 +165,11 @@ public:
     FastFrame(const FastFrame&) = delete;
     FastFrame& operator=(const FastFrame&) = delete;
 
-    /// True when the last frame left a visibility buffer that reshade() can use.
+    /// True when the last frame kept a visibility buffer (FastOptions::keep_visibility) that
+    /// reshade() can shade from without rasterising.
     bool can_reshade() const;
-    /// The object (index into Scene::objects) seen at pixel (x, y) of the last frame, or −1.
+    /// The object (index into Scene::objects) seen at pixel (x, y) of the last frame, or −1
+    /// (also when the frame kept no visibility buffer).
     int object_at(int x, int y) const;
     /// The triangle (index into its mesh's triangles) seen at pixel (x, y), or −1.
     int triangle_at(int x, int y) const;
@@ -201,9 +212,19 @@ inline bool box_holds_pixel_centre(const std::array<GridPoint, 3>& p, int bits, 
            grid_first_centre(y_min, bits, 0, height) < grid_first_centre(y_max, bits, 0, height);
 }
 
-/// Draws `scene` as render() does, into `target` (cleared to the background first), with
-/// the skips `fast` asks for. `frame` keeps the visibility buffer for reshade() and the
-/// memory for the next frame (a temporary one when null). Throws motor::Error as render().
+/// Draws `scene` as render() does, into the 8-bit image `target` (its size is the frame's):
+/// each pixel is to_8bit() of render()'s float colour, bit for bit, as Framebuffer::to_image()
+/// would write it, and no float colour or full-frame depth is ever held. What a program
+/// shows or writes. `frame` keeps the memory for the next frame, and with
+/// FastOptions::keep_visibility the visibility buffer for reshade() (a temporary one when
+/// null). Throws motor::Error as render(), and for a target with no pixels.
+RenderStats render_fast(const FastScene& scene, int camera, const RenderOptions& options, Image& target,
+                        const FastOptions& fast = {}, FastFrame* frame = nullptr);
+
+/// The same into a Framebuffer (float colours and depth keys, cleared to the background and
+/// to "nothing drawn" first): for the measuring tools and the tests of bit identity, which
+/// compare render()'s every float. (The scene benchmark's plain_diff column calls this form;
+/// its timed rows should call the Image form, which is what a frame costs.)
 RenderStats render_fast(const FastScene& scene, int camera, const RenderOptions& options,
                         Framebuffer& target, const FastOptions& fast = {}, FastFrame* frame = nullptr);
 
@@ -213,13 +234,16 @@ RenderStats render_fast(const Scene& scene, int camera, const RenderOptions& opt
                         Framebuffer& target, const FastOptions& fast = {});
 
 /// Shades the last frame of `frame` again with the scene's lights as they are now (say,
-/// the blue light toggled), without rasterising: only colours are rewritten (and the
-/// frame's lighting caches), so `target`
-/// must be the framebuffer that frame was drawn into. Equals a full render_fast() of the
-/// same camera and options. Throws motor::Error when the frame has no visibility buffer
-/// (none drawn yet, drawn with visibility_buffer off, drawn by the render() fallback) or
-/// `target` is not that frame's size.
+/// the blue light toggled), without rasterising when the frame kept its visibility buffer
+/// (FastOptions::keep_visibility): only colours are rewritten (and the frame's lighting
+/// caches), so `target` must be the framebuffer that frame was drawn into. A frame that kept
+/// none is drawn again whole, with its camera and options. Equals a full render_fast() of
+/// the same camera and options. Throws motor::Error when no fast frame was drawn (none yet,
+/// or drawn by the render() fallback) or `target` is not that frame's size.
 RenderStats reshade(const FastScene& scene, FastFrame& frame, Framebuffer& target,
                     const FastOptions& fast = {});
+
+/// The same into the 8-bit image the frame was drawn into.
+RenderStats reshade(const FastScene& scene, FastFrame& frame, Image& target, const FastOptions& fast = {});
 
 }  // namespace motor
