@@ -1,22 +1,24 @@
 #!/usr/bin/env python3
-"""Draws the scene benchmark's plots (the results page shows them) from a run's output
-folder, OUT (written by `bench`), as plain SVG:
+"""Draws the scene benchmark's plots (the results page shows them) from its table,
+DIR/results.csv (written by `bench`, recorded by record_results.sh), as plain SVG in DIR:
 
-  OUT/runtime_vs_error.svg  one panel per configuration measured under every variant
-      (OUT/*.dat): median frame time against RMSE, the Pareto front of Motor's variants
-      joined and labelled (labels placed so that none overlaps another or a point), every
+  runtime_vs_error.svg  one panel per configuration measured under every variant: median
+      frame time against RMSE, the Pareto front of Motor's variants joined and labelled
+      (labels placed so that none overlaps another, a point or the front's line), every
       other variant and llvmpipe (the peer) by marker in the legend and by name in the table
       beside the panel, with each row's time as a multiple of llvmpipe's with culling.
-  OUT/scaling.svg  where the time goes (OUT/results.csv): frame time against pixels (one
+      The front: Motor's whole frames that no other beats in both time and error (RMSE);
+      re-shading after a light toggle is faster than any frame but is not one, and llvmpipe
+      is what the front is held against, not one of the variants.
+  scaling.svg  where the time goes: frame time against pixels (one
       panel per mesh) and against triangles (one panel per size) on log-log axes, the fast
       renderer's stages on one thread dashed beside the totals, a slope-1 guide (a cost that
       grows linearly runs parallel to it), and each stage's share of the one-thread frame.
 
-Usage: plot_bench.py OUT
+Usage: plot_bench.py DIR
 """
 
 import csv
-import glob
 import math
 import os
 import sys
@@ -227,15 +229,32 @@ def kind_of(variant, kind):
     return "fast" if variant.startswith("fast") else "plain"
 
 
-def read_dat(path):
-    rows = []
-    with open(path, encoding="utf-8") as f:
-        for line in f:
-            if line.startswith("#") or not line.strip():
-                continue
-            ms, rmse, kind, variant = line.split()
-            rows.append({"ms": float(ms), "rmse": float(rmse), "kind": kind, "variant": variant})
-    return rows
+def read_table(directory):
+    path = os.path.join(directory, "results.csv")
+    if not os.path.exists(path):
+        raise SystemExit(f"plot: {path} not found (run the benchmark first)")
+    with open(path, encoding="utf-8", newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def pareto_configurations(table):
+    """Per configuration measured under every variant (it has a subpixel-0 row), its rows
+    as {ms, rmse, kind, variant}, kind being front, other or peer."""
+    groups = {}
+    for r in table:
+        groups.setdefault((r["scene"], int(r["width"]), int(r["height"])), []).append(r)
+    out = []
+    for (scene, width, height), rows in groups.items():
+        if not any(r["variant"] == "subpixel-0" for r in rows):
+            continue
+        points = [{"ms": float(r["median_ms"]), "rmse": float(r["rmse"]), "variant": r["variant"]} for r in rows]
+        competes = [not p["variant"].startswith(("reshade", "llvmpipe")) for p in points]
+        for p, c in zip(points, competes):
+            beaten = any(c2 and q is not p and q["ms"] <= p["ms"] and q["rmse"] <= p["rmse"]
+                         and (q["ms"] < p["ms"] or q["rmse"] < p["rmse"]) for q, c2 in zip(points, competes))
+            p["kind"] = "peer" if p["variant"].startswith("llvmpipe") else "front" if c and not beaten else "other"
+        out.append((f"{scene} {width}×{height}", points))
+    return out
 
 
 FLOOR = 1e-3  # RMSE 0 (the reference itself, llvmpipe where it agrees) cannot go on a log axis
@@ -301,19 +320,19 @@ def legend(svg, x, y, entries, columns, width):
     return y + ((len(entries) + columns - 1) // columns) * 16
 
 
-def plot_pareto(out):
-    files = sorted(glob.glob(os.path.join(out, "*.dat")))
-    if not files:
-        raise SystemExit(f"plot: no .dat files in {out} (run the benchmark first)")
-    svg = Svg(860, 60 + 390 * len(files))
-    kinds = [k for k in KINDS]
+def plot_pareto(out, table):
+    panels = pareto_configurations(table)
+    if not panels:
+        raise SystemExit(f"plot: {out}/results.csv has no configuration measured under every variant")
+    svg = Svg(860, 60 + 390 * len(panels))
+    present = {kind_of(r["variant"], r["kind"]) for _, rows in panels for r in rows}
+    kinds = [k for k in KINDS if k in present]
     entries = [(lambda s, x, y, k=k: s.marker(KINDS[k][0], x + 8, y, KINDS[k][1]), KINDS[k][2]) for k in kinds]
     entries.insert(0, (lambda s, x, y: (s.line(x, y, x + 18, y, FRONT, 2), s.marker("circle", x + 9, y, FRONT, 4)),
                        "the Pareto front of Motor's variants (labelled; no variant beats one in both)"))
     top = legend(svg, 70, 16, entries, 2, 400) + 10
-    for f in files:
-        title = os.path.basename(f)[:-4].replace("_", " ")
-        top = pareto_panel(svg, read_dat(f), title, top)
+    for title, rows in panels:
+        top = pareto_panel(svg, rows, title, top)
     svg.height = top
     svg.save(os.path.join(out, "runtime_vs_error.svg"))
     return os.path.join(out, "runtime_vs_error.svg")
@@ -336,9 +355,9 @@ def scaling_panel(svg, series, x0, y0, w, h, xlabel, title, xticks):
           xticks=[(v, label) for v, label in xticks if xaxis.inside(v)])
     # Slope 1 through the lowest total's first point: a linear cost runs parallel to it.
     base = min((pts[0] for pts, *_ in series if pts), key=lambda p: p[1])
-    span = max(xs) / base[0]
+    span = min(max(xs) / base[0], 10 ** yaxis.hi / base[1])  # kept inside the panel
     if span > 1:
-        svg.line(xaxis(base[0]), yaxis(base[1]), xaxis(base[0] * span), yaxis(base[1] * span), "#999", 1.2, "2 3")
+        svg.line(xaxis(base[0]), yaxis(base[1]), xaxis(base[0] * span), yaxis(base[1] * span), "#b0b0b0", 1.2, "2 4")
     for pts, colour, width, dash in series:
         pts = sorted(pts)
         svg.polyline([(xaxis(x), yaxis(y)) for x, y in pts], colour, width, dash)
@@ -346,10 +365,7 @@ def scaling_panel(svg, series, x0, y0, w, h, xlabel, title, xticks):
             svg.marker("circle", xaxis(x), yaxis(y), colour, 2.5 if dash else 3.2)
 
 
-def plot_scaling(out):
-    path = os.path.join(out, "results.csv")
-    with open(path, encoding="utf-8", newline="") as f:
-        rows = list(csv.DictReader(f))
+def plot_scaling(out, rows):
     stages = [c for c in (rows[0].keys() if rows else []) if c.startswith("stage_")]
     table = {}
     for r in rows:
@@ -370,10 +386,12 @@ def plot_scaling(out):
 
     pw, ph, gap = 250, 200, 85
     svg = Svg(80 + 3 * (pw + gap), 100)
-    entries = [(lambda s, x, y, c=c, wd=wd: s.line(x, y, x + 20, y, c, wd), label) for _, c, wd, label in TOTALS]
+    measured = {r["variant"] for r in rows}
+    entries = [(lambda s, x, y, c=c, wd=wd: s.line(x, y, x + 20, y, c, wd), label)
+               for variant, c, wd, label in TOTALS if variant in measured]
     entries += [(lambda s, x, y, c=STAGE_COLOURS[i % len(STAGE_COLOURS)]: s.line(x, y, x + 20, y, c, 1.3, "5 3"),
                  f"fast renderer, 1 thread: {s[6:-3]} stage") for i, s in enumerate(stages)]
-    entries.append((lambda s, x, y: s.line(x, y, x + 20, y, "#999", 1.2, "2 3"),
+    entries.append((lambda s, x, y: s.line(x, y, x + 20, y, "#b0b0b0", 1.2, "2 4"),
                     "slope 1: a cost proportional to the axis"))
     top = legend(svg, 80, 18, entries, 3, 330) + 30
     pixel_ticks = [(w * h, label) for (w, h), label in SIZES]
@@ -433,13 +451,11 @@ def stage_shares(svg, stages, ms, top):
 
 def main():
     if len(sys.argv) != 2:
-        raise SystemExit("usage: plot_bench.py OUT")
+        raise SystemExit("usage: plot_bench.py DIR")
     out = sys.argv[1]
-    if not os.path.isdir(out):
-        raise SystemExit(f"plot: {out} is not a folder (run the benchmark first)")
-    print(f"plot: wrote {plot_pareto(out)}")
-    if os.path.exists(os.path.join(out, "results.csv")):
-        print(f"plot: wrote {plot_scaling(out)}")
+    table = read_table(out)
+    print(f"plot: wrote {plot_pareto(out, table)}")
+    print(f"plot: wrote {plot_scaling(out, table)}")
 
 
 if __name__ == "__main__":

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Draws the scene benchmark's plots from a run's output folder (default out/bench):
+# Draws the scene benchmark's plots from DIR/results.csv (default out/bench), into DIR:
 # runtime_vs_error.svg (run time against error per configuration, the Pareto front labelled)
 # and scaling.svg (time against pixels and triangles, log-log, and each stage's share).
 # tools/plot_bench.py draws them; see its docstring.

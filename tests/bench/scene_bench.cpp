@@ -23,8 +23,7 @@
 //
 // Progress (a count and an estimate of the time left), the machine's load and the targets
 // go to stderr, on one updating line when it is a terminal; the table to stdout and to
-// OUT/results.csv; for each configuration whose every variant ran, a data file for the
-// plot, with the Pareto-optimal variants of Motor marked and the peer's rows beside them.
+// OUT/results.csv, from which tools/plot_bench.py draws the plots (and finds the Pareto front).
 //
 // Options: --quick (fewer frames and configurations), --only TEXT (variants whose name
 // contains TEXT, e.g. `--only fast`), --scene TEXT (configurations whose label or size
@@ -44,7 +43,6 @@
 #include <fstream>
 #include <functional>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -169,8 +167,6 @@ struct Measured {
 
 struct Row {
     std::string variant;
-    bool full_frame = true;  ///< false for re-shading, which draws no frame of its own
-    bool peer = false;       ///< llvmpipe's: not one of Motor's variants
     int threads = 1;
     std::vector<double> medians;  ///< one per repeat
     motor::Timing timing;
@@ -449,25 +445,6 @@ std::string header() {
     return h;
 }
 
-/// Marks the rows no other row beats in both time and error (RMSE). Only Motor's whole
-/// frames compete: re-shading after a light toggle is faster than any frame but is not one,
-/// and llvmpipe is the peer the front is held against, not one of the variants.
-std::vector<bool> pareto_front(const std::vector<Row>& rows) {
-    std::vector<bool> front(rows.size());
-    const auto competes = [](const Row& r) { return r.full_frame && !r.peer; };
-    for (std::size_t i = 0; i < rows.size(); ++i) front[i] = competes(rows[i]);
-    for (std::size_t i = 0; i < rows.size(); ++i)
-        for (std::size_t j = 0; j < rows.size(); ++j) {
-            if (!competes(rows[j])) continue;
-            const bool no_worse = rows[j].timing.median_ms <= rows[i].timing.median_ms &&
-                                  rows[j].error.rmse <= rows[i].error.rmse;
-            const bool better = rows[j].timing.median_ms < rows[i].timing.median_ms ||
-                                rows[j].error.rmse < rows[i].error.rmse;
-            if (i != j && no_worse && better) front[i] = false;
-        }
-    return front;
-}
-
 /// A frame-time target of the fast renderer, and where it was measured.
 struct Target {
     std::string label, variant, scene;
@@ -611,7 +588,6 @@ int main(int argc, char** argv) {
                     row.medians.push_back(t.median_ms);
                     if (r == 0) {
                         row.variant = v.name;
-                        row.full_frame = v.renderer != Renderer::reshade;
                         row.timing = t;
                         row.stage_ms = m.stage_ms;
                         const bool one_thread = v.renderer == Renderer::plain || v.renderer == Renderer::reference;
@@ -640,7 +616,6 @@ int main(int argc, char** argv) {
                     row.medians.push_back(run.timing.median_ms);
                     if (r == 0) {
                         row.variant = p.name;
-                        row.peer = true;
                         row.threads = p.threads;
                         row.timing = run.timing;
                         row.error = motor::compare_images(motor::read_image(png), reference.image, motor::Rgb8{});
@@ -660,17 +635,6 @@ int main(int argc, char** argv) {
                          std::to_string(c.height)] = row.timing.median_ms;
             }
             std::fflush(stdout);
-            if (rows.size() > 1 && c.all_variants && only.empty()) {
-                const std::vector<bool> front = pareto_front(rows);
-                std::ostringstream dat;
-                dat << "# median_ms rmse kind variant (kind: front = Pareto-optimal, other, peer = llvmpipe)\n";
-                for (std::size_t i = 0; i < rows.size(); ++i)
-                    dat << rows[i].timing.median_ms << ' ' << rows[i].error.rmse << ' '
-                        << (rows[i].peer ? "peer" : front[i] ? "front" : "other") << ' ' << rows[i].variant << '\n';
-                std::string file = c.scene_label + "_" + std::to_string(c.width) + "x" + std::to_string(c.height) + ".dat";
-                for (char& ch : file) if (ch == ':') ch = '_';
-                motor::write_text_file(dat.str(), out / file);
-            }
         }
         std::string csv;
         for (const std::string& line : table) csv += line + "\n";
