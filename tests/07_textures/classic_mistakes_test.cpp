@@ -93,8 +93,11 @@ double ray_cast_u(const motor::Mesh& m, int x, int y) {
 TEST(ClassicMistakes, AffineWherePerspectiveCorrectWasAsked) {
     motor::test::points(4);
     const motor::Mesh m = receding_square();
-    EXPECT_TRUE(u_matches_ray_cast(draw(m, motor::Interpolation::perspective), m));
-    EXPECT_FALSE(u_matches_ray_cast(draw(m, motor::Interpolation::affine), m));
+    EXPECT_TRUE(u_matches_ray_cast(draw(m, motor::Interpolation::perspective), m))
+        << " (perspective-correct: u/w and 1/w are affine on the screen, u = (u/w)/(1/w) per pixel; within 1.5 "
+           "texels of the ray cast)";
+    EXPECT_FALSE(u_matches_ray_cast(draw(m, motor::Interpolation::affine), m))
+        << "affine interpolation matched the ray cast on the receding square: is affine mode dividing by w too?";
 }
 
 // Only the faces that carry uvs are textured; every other face keeps the plain albedo and
@@ -161,5 +164,5 @@ TEST(ClassicMistakes, TextureTintsTheHighlight) {
                              << ", expected 0.6, the highlight light() returned for a texel with no green ("
                              << c.r << " red): the texel goes into light(), not onto its result";
     }
-    EXPECT_GT(covered, 500);
+    EXPECT_GT(covered, 500) << "the receding square covers only " << covered << " pixels, expected more than 500";
 }

@@ -70,6 +70,15 @@ std::string load_error(const fs::path& path) {
     return {};
 }
 
+/// The check that load_texture(`path`) throws a motor::Error whose message holds `words`;
+/// `why` is the case, in the course's words.
+void expect_error_says(const fs::path& path, const std::string& words, const std::string& why) {
+    const std::string message = load_error(path);
+    EXPECT_NE(message.find(words), std::string::npos)
+        << why << ": load_texture(" << path.filename() << ") should throw a motor::Error saying \"" << words
+        << "\"; it said \"" << message << "\"";
+}
+
 TEST(LoadTexture, ReadsAPngTexelForTexel) {
     motor::test::points(3);
     const fs::path dir = motor::test::output_dir();
@@ -79,21 +88,26 @@ TEST(LoadTexture, ReadsAPngTexelForTexel) {
             image.at(i, j) = {static_cast<std::uint8_t>(40 * i), static_cast<std::uint8_t>(100 * j), 7};
     motor::write_png(image, dir / "small.png");
     const motor::Texture t = motor::load_texture(dir / "small.png");
-    ASSERT_EQ(t.width, 3);
-    ASSERT_EQ(t.height, 2);
+    ASSERT_EQ(t.width, 3) << "a 3 x 2 PNG gives a 3 x 2 texture, seen " << t.width << " x " << t.height;
+    ASSERT_EQ(t.height, 2) << "a 3 x 2 PNG gives a 3 x 2 texture, seen " << t.width << " x " << t.height;
     for (int j = 0; j < 2; ++j)
         for (int i = 0; i < 3; ++i) {
-            EXPECT_FLOAT_EQ(t.at(i, j).r, 40 * i / 255.0f);
-            EXPECT_FLOAT_EQ(t.at(i, j).g, 100 * j / 255.0f);
-            EXPECT_FLOAT_EQ(t.at(i, j).b, 7 / 255.0f);
+            const glm::vec3 want(40 * i / 255.0f, 100 * j / 255.0f, 7 / 255.0f);
+            const std::string where = "texel (" + std::to_string(i) + ", " + std::to_string(j) + ") of the 8-bit "
+                                      "pixel (" + std::to_string(40 * i) + ", " + std::to_string(100 * j) +
+                                      ", 7): expected each channel / 255, " + ::testing::PrintToString(want) +
+                                      ", seen " + ::testing::PrintToString(t.at(i, j));
+            EXPECT_FLOAT_EQ(t.at(i, j).r, want.r) << where << " (red)";
+            EXPECT_FLOAT_EQ(t.at(i, j).g, want.g) << where << " (green)";
+            EXPECT_FLOAT_EQ(t.at(i, j).b, want.b) << where << " (blue)";
         }
 }
 
 TEST(LoadTexture, MissingFileAndFolderAreErrors) {
     motor::test::points(1);
     const fs::path dir = motor::test::output_dir();
-    EXPECT_NE(load_error(dir / "no_such_texture.png").find("no such file"), std::string::npos);
-    EXPECT_NE(load_error(dir).find("folder"), std::string::npos);
+    expect_error_says(dir / "no_such_texture.png", "no such file", "a file that does not exist");
+    expect_error_says(dir, "folder", "a folder, not a file");
 }
 
 TEST(LoadTexture, TruncatedPngIsAnError) {
@@ -101,12 +115,13 @@ TEST(LoadTexture, TruncatedPngIsAnError) {
     const fs::path dir = motor::test::output_dir();
     motor::write_png(motor::marble_image(64), dir / "whole.png");
     const std::string bytes = read_bytes(dir / "whole.png");
-    ASSERT_GT(bytes.size(), 1000u);
+    ASSERT_GT(bytes.size(), 1000u) << "the test's own premise: the marble PNG is more than 1000 bytes";
     // Cut in the middle of the pixel data (the header still reads), and inside the header.
     write_bytes(dir / "half.png", bytes.substr(0, bytes.size() / 2));
     write_bytes(dir / "header_cut.png", bytes.substr(0, 20));
-    EXPECT_NE(load_error(dir / "half.png").find("corrupt"), std::string::npos);
-    EXPECT_FALSE(load_error(dir / "header_cut.png").empty());
+    expect_error_says(dir / "half.png", "corrupt", "a PNG cut in the middle of its pixel data");
+    EXPECT_FALSE(load_error(dir / "header_cut.png").empty())
+        << "a PNG cut inside its header (20 bytes): load_texture() should throw a motor::Error with a message";
 }
 
 TEST(LoadTexture, HeaderClaimingAHugeImageIsRefusedBeforeAllocating) {
@@ -114,8 +129,8 @@ TEST(LoadTexture, HeaderClaimingAHugeImageIsRefusedBeforeAllocating) {
     const fs::path dir = motor::test::output_dir();
     // 100000 × 100000 × 3 bytes would be 30 GB: stb_image's own header check refuses it.
     write_bytes(dir / "huge.png", png_claiming(100000, 100000));
-    ASSERT_LT(fs::file_size(dir / "huge.png"), 100u);
-    EXPECT_NE(load_error(dir / "huge.png").find("huge.png"), std::string::npos);
+    ASSERT_LT(fs::file_size(dir / "huge.png"), 100u) << "the test's own premise: the crafted file is tiny";
+    expect_error_says(dir / "huge.png", "huge.png", "a header claiming 100000 x 100000 texels (30 GB)");
     // 10000 × 10000 (300 MB) passes stb_image's check; Motor's limit (4096² texels), read
     // from the header before any pixel memory exists, refuses it. The message shows that
     // this check fired, not a failed decode after a 300 MB allocation.
@@ -126,14 +141,16 @@ TEST(LoadTexture, HeaderClaimingAHugeImageIsRefusedBeforeAllocating) {
     // The same header claiming a 1 × 1 image is accepted as far as the header goes, so the
     // crafted bytes are a real PNG header and the refusals above are about size alone.
     write_bytes(dir / "tiny.png", png_claiming(1, 1));
-    EXPECT_EQ(load_error(dir / "tiny.png").find("limit"), std::string::npos);
+    const std::string tiny = load_error(dir / "tiny.png");
+    EXPECT_EQ(tiny.find("limit"), std::string::npos)
+        << "the same crafted header claiming 1 x 1 texels is within the limit, yet the error was \"" << tiny << "\"";
 }
 
 TEST(LoadTexture, TextFileIsAnError) {
     motor::test::points(1);
     const fs::path dir = motor::test::output_dir();
     write_bytes(dir / "notes.png", "this is not an image\n");
-    EXPECT_NE(load_error(dir / "notes.png").find("not a readable image"), std::string::npos);
+    expect_error_says(dir / "notes.png", "not a readable image", "a text file named .png");
 }
 
 /// Mean absolute difference between neighbouring texels across column i|i+1 (mod width).
@@ -160,11 +177,13 @@ TEST(CommittedTextures, AreSmallSquareAndLoad) {
     motor::test::points(1);
     for (const char* name : {"textures/checker.png", "textures/material1.png", "textures/material2.png"}) {
         const fs::path path = motor::test::asset(name);
-        ASSERT_TRUE(fs::exists(path)) << path;
-        EXPECT_LT(fs::file_size(path), 200u * 1024u) << path;
+        ASSERT_TRUE(fs::exists(path)) << "the committed texture " << path << " is missing";
+        EXPECT_LT(fs::file_size(path), 200u * 1024u) << path << " is " << fs::file_size(path) / 1024
+                                                     << " KiB, expected under 200 KiB";
         const motor::Texture t = motor::load_texture(path);
-        EXPECT_EQ(t.width, 256) << path;
-        EXPECT_EQ(t.height, 256) << path;
+        EXPECT_EQ(t.width, 256) << path << " should load as 256 x 256 texels, seen " << t.width << " x " << t.height;
+        EXPECT_EQ(t.height, 256) << path << " should load as 256 x 256 texels, seen " << t.width << " x "
+                                 << t.height;
     }
 }
 
@@ -179,9 +198,13 @@ TEST(CommittedTextures, AreWhatTheGeneratorsMake) {
     }};
     for (const auto& [name, image] : made) {
         const motor::Image committed = motor::read_image(motor::test::asset(name));
-        ASSERT_EQ(committed.width, image.width);
-        ASSERT_EQ(committed.height, image.height);
-        EXPECT_LE(motor::compare_images(image, committed).max_abs, 1) << name;
+        ASSERT_EQ(committed.width, image.width) << name << " is " << committed.width << " wide, its generator makes "
+                                                << image.width;
+        ASSERT_EQ(committed.height, image.height) << name << " is " << committed.height << " high, its generator "
+                                                  << "makes " << image.height;
+        const int max_abs = motor::compare_images(image, committed).max_abs;
+        EXPECT_LE(max_abs, 1) << name << " differs from its generator's output by up to " << max_abs
+                              << " levels (8-bit), expected at most 1: regenerate it with chapter-07 --write-assets";
     }
 }
 
@@ -196,13 +219,19 @@ TEST(CommittedTextures, TileWithoutASeam) {
         for (int k = 0; k + 1 < image.height; ++k) rows += row_step(image, k);
         columns /= image.width - 1;
         rows /= image.height - 1;
-        EXPECT_LT(column_step(image, image.width - 1), 2.0 * columns + 1.0) << name;
-        EXPECT_LT(row_step(image, image.height - 1), 2.0 * rows + 1.0) << name;
+        EXPECT_LT(column_step(image, image.width - 1), 2.0 * columns + 1.0)
+            << name << ": the step from the last column to the first is " << column_step(image, image.width - 1)
+            << " levels on average, a step between neighbours " << columns << ": a seam shows under repeat";
+        EXPECT_LT(row_step(image, image.height - 1), 2.0 * rows + 1.0)
+            << name << ": the step from the last row to the first is " << row_step(image, image.height - 1)
+            << " levels on average, a step between neighbours " << rows << ": a seam shows under repeat";
     }
     // The checker's border steps are exactly its interior cell borders: light meets dark.
     const motor::Image checker = motor::read_image(motor::test::asset("textures/checker.png"));
-    EXPECT_DOUBLE_EQ(column_step(checker, 255), column_step(checker, 31));
-    EXPECT_DOUBLE_EQ(row_step(checker, 255), row_step(checker, 31));
+    EXPECT_DOUBLE_EQ(column_step(checker, 255), column_step(checker, 31))
+        << "the checker's step across its right border should be a cell border's (column 31|32)";
+    EXPECT_DOUBLE_EQ(row_step(checker, 255), row_step(checker, 31))
+        << "the checker's step across its bottom border should be a cell border's (row 31|32)";
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include <glm/mat3x3.hpp>
@@ -64,6 +65,30 @@ std::vector<glm::vec2> render_uvs(const Mesh& mesh, Interpolation interpolation,
     return uv;
 }
 
+/// What the tests below build on, each checked on one case worked by hand: "" when all give
+/// the hand value, else a first line naming the broken stage and the test that shows it
+/// (streamed first into a failed check's message, and only evaluated then).
+std::string broken_stage(bool sampling_too = false) {
+    try {
+        const glm::vec2 uv = motor::interpolate_uv({glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(0, 1)},
+                                                   glm::vec3(0.2f, 0.3f, 0.5f));
+        if (glm::length(uv - glm::vec2(0.3f, 0.5f)) > 1e-6f)
+            return "this test needs interpolate_uv(), which is broken: corner uvs (0,0), (1,0), (0,1) with weights "
+                   "(0.2, 0.3, 0.5) give " + ::testing::PrintToString(uv) + ", expected (0.3, 0.5)\n";
+        if (sampling_too) {
+            motor::Texture two;
+            two.width = 2;
+            two.height = 1;
+            two.texels = {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)};
+            if (motor::sample(two, {0.25f, 0.5f}, {motor::Filter::nearest, motor::Wrap::clamp}) != glm::vec3(1, 0, 0))
+                return "this test needs sample() with nearest filtering, which is broken: see the Sampling tests\n";
+        }
+    } catch (const std::exception& e) {
+        return std::string("this test needs a function that is not ready: ") + e.what() + "\n";
+    }
+    return "";
+}
+
 // ---- uv at the corners -------------------------------------------------------------
 
 /// Scan-converts a device triangle with the given corner uvs and 1/w, and returns the uv
@@ -113,10 +138,18 @@ TEST(Mapping, UvIsExactAtTheCornersForBothInterpolations) {
             const int px = static_cast<int>(c.xy[0].x), py = static_cast<int>(c.xy[0].y);
             for (const Interpolation mode : {Interpolation::affine, Interpolation::perspective}) {
                 const glm::vec2 got = uv_at_pixel(xy, uv, inv_w, mode, px, py);
-                ASSERT_FALSE(std::isnan(got.x)) << "corner pixel not covered, rotation " << rotation;
+                const char* name = mode == Interpolation::affine ? "affine" : "perspective";
+                ASSERT_FALSE(std::isnan(got.x))
+                    << "the pixel (" << px << ", " << py << ") of the corner " << rotation << " is not covered ("
+                    << name << "): scan conversion (chapter 04) must cover it by the fill rule";
                 // Float evaluation of the screen planes away from their base corner.
-                EXPECT_NEAR(got.x, c.uv[0].x, 2e-6f) << "rotation " << rotation;
-                EXPECT_NEAR(got.y, c.uv[0].y, 2e-6f) << "rotation " << rotation;
+                EXPECT_NEAR(got.x, c.uv[0].x, 2e-6f)
+                    << broken_stage() << name << ", the corner on pixel (" << px << ", " << py << ") as corner "
+                    << rotation << ": its uv is the corner's own " << c.uv[0] << ", seen " << got
+                    << " (at a corner the weights are (1, 0, 0) in its order: are uv[k] and bary[k] paired?)";
+                EXPECT_NEAR(got.y, c.uv[0].y, 2e-6f)
+                    << broken_stage() << name << ", the corner on pixel (" << px << ", " << py << ") as corner "
+                    << rotation << ": v is the corner's " << c.uv[0].y << ", seen " << got.y;
             }
         }
 }
@@ -148,19 +181,22 @@ TEST(Mapping, AffineErrorOnAQuadMatchesItsClosedForm) {
     const double y_near = device_y(mesh.positions[0]), y_far = device_y(mesh.positions[2]);
     const double r = 1.0 / 4.0;  // w_near / w_far
     const double bound = V * (1.0 - std::sqrt(r)) / (1.0 + std::sqrt(r));
-    EXPECT_NEAR(bound, 1.0 / 3.0, 1e-15);
+    EXPECT_NEAR(bound, 1.0 / 3.0, 1e-15) << "the test's own closed form (not your code): " << bound;
 
     // Vertices unsnapped, so the device triangle is exactly the projected one.
     int twice = 0;
     const auto affine = render_uvs(mesh, Interpolation::affine, -1, &twice);
-    EXPECT_EQ(twice, 0);
+    EXPECT_EQ(twice, 0) << twice << " pixels were written by both triangles of the planar quad: the shared edge "
+                           "belongs to one of them (chapter 04's fill rule)";
     const auto perspective = render_uvs(mesh, Interpolation::perspective, -1);
     double measured_max = 0.0, sampled_bound = 0.0, worst_formula = 0.0;
     int covered = 0;
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
             const glm::vec2 a = affine[y * size + x], p = perspective[y * size + x];
-            ASSERT_EQ(std::isnan(a.x), std::isnan(p.x)) << "same coverage in both modes";
+            ASSERT_EQ(std::isnan(a.x), std::isnan(p.x))
+                << "pixel (" << x << ", " << y << ") is covered in one interpolation mode only: the mode changes "
+                << "the uv, never which pixels a triangle covers";
             if (std::isnan(a.x)) continue;
             ++covered;
             const double s = (y + 0.5 - y_near) / (y_far - y_near);
@@ -170,14 +206,21 @@ TEST(Mapping, AffineErrorOnAQuadMatchesItsClosedForm) {
             measured_max = std::max(measured_max, static_cast<double>(a.y - p.y));
             sampled_bound = std::max(sampled_bound, error);
         }
-    ASSERT_GT(covered, 20000);
+    ASSERT_GT(covered, 20000) << "the quad covers only " << covered << " pixels, expected more than 20000";
     // Every pixel: both v's are the closed forms above.
-    EXPECT_LT(worst_formula, 1e-5);
+    EXPECT_LT(worst_formula, 1e-5)
+        << broken_stage() << "some pixel's v is " << worst_formula << " off its closed form (affine: v = V·s; "
+        << "perspective: V·s·r / (1 − s + s·r), r = ¼, s the fraction of the way from the near row to the far row); "
+        << "expected under 1e-5";
     // The largest error: the closed form at the pixel rows, never above the continuous bound
     // and within a row's worth of curvature of it.
-    EXPECT_NEAR(measured_max, sampled_bound, 1e-5);
-    EXPECT_LE(sampled_bound, bound);
-    EXPECT_GT(sampled_bound, bound - 1e-4);
+    EXPECT_NEAR(measured_max, sampled_bound, 1e-5)
+        << broken_stage() << "the largest affine − perspective difference in v is " << measured_max
+        << ", expected the closed form's " << sampled_bound << " at the pixel rows (at most V/3)";
+    EXPECT_LE(sampled_bound, bound) << "the test's own closed form at the rows, " << sampled_bound
+                                    << ", above its continuous bound " << bound << " (not your code)";
+    EXPECT_GT(sampled_bound, bound - 1e-4) << "the test's own closed form at the rows, " << sampled_bound
+                                           << ", far below its bound " << bound << " (not your code)";
     std::cout << "affine error: measured max " << measured_max << ", closed form at the rows "
               << sampled_bound << ", bound " << bound << "; worst pixel off its formula by "
               << worst_formula << "\n";
@@ -227,15 +270,20 @@ TEST(Mapping, PerspectiveCorrectUvMatchesADoublePrecisionRayCast) {
     int covered = 0;
     // Unsnapped vertices: the device triangle is the projected one, and so is the ray's.
     const double unsnapped = max_error_against_ray(render_uvs(mesh, Interpolation::perspective, -1), shape, covered);
-    ASSERT_GT(covered, 20000);
-    EXPECT_LT(unsnapped, 1e-4);
+    ASSERT_GT(covered, 20000) << "the parallelogram covers only " << covered << " pixels, expected more than 20000";
+    EXPECT_LT(unsnapped, 1e-4)
+        << broken_stage() << "perspective-correct uv, vertices unsnapped: the worst pixel is " << unsnapped
+        << " (in uv) from the ray cast's exact uv, expected under 1e-4 (interpolate u/w, v/w and 1/w, divide per "
+        << "pixel; the weights from chapter 04 already are the perspective ones)";
     // The default 1/256-pixel vertex snap moves each corner by at most 1/512 px; on this
     // quad that stays inside the same bound.
     const double snapped = max_error_against_ray(render_uvs(mesh, Interpolation::perspective, 8), shape, covered);
-    EXPECT_LT(snapped, 1e-4);
+    EXPECT_LT(snapped, 1e-4) << broken_stage() << "perspective-correct uv, vertices snapped to 1/256 px: the worst "
+                             << "pixel is " << snapped << " from the ray cast's uv, expected under 1e-4";
     // The ray cast can tell the two mappings apart: affine is far off on this quad.
     const double affine = max_error_against_ray(render_uvs(mesh, Interpolation::affine, -1), shape, covered);
-    EXPECT_GT(affine, 0.1);
+    EXPECT_GT(affine, 0.1) << broken_stage() << "affine uv is only " << affine << " from the ray cast at worst, "
+                           << "expected more than 0.1 on this slanted quad: does affine mode still divide by w?";
     std::cout << "max |uv - ray-cast uv|: perspective " << unsnapped << " (snapped " << snapped
               << "), affine " << affine << "\n";
 }
@@ -263,10 +311,17 @@ TEST(Mapping, CubeFacesShowTheTextureUprightAndUnmirrored) {
                                   target, nullptr, [](int, const Fragment&, glm::vec3 albedo) { return albedo; });
         const motor::Image image = target.to_image();
         // The face spans about pixels 85…315; sample well inside each quarter.
-        EXPECT_EQ(image.at(140, 140), (motor::Rgb8{255, 0, 0})) << "camera " << camera;
-        EXPECT_EQ(image.at(260, 140), (motor::Rgb8{0, 255, 0})) << "camera " << camera;
-        EXPECT_EQ(image.at(140, 260), (motor::Rgb8{0, 0, 255})) << "camera " << camera;
-        EXPECT_EQ(image.at(260, 260), (motor::Rgb8{255, 255, 255})) << "camera " << camera;
+        const std::string face = camera == 1 ? "camera 1, the +z face" : "camera 3, the −z face";
+        const std::string hint = "; red top-left, green top-right, blue bottom-left, white bottom-right as in the "
+                                 "image: left-right swapped is u mirrored, top-bottom is v = 1 not at row 0";
+        EXPECT_EQ(image.at(140, 140), (motor::Rgb8{255, 0, 0}))
+            << broken_stage(true) << face << ", the top-left quarter (pixel (140, 140)): expected red" << hint;
+        EXPECT_EQ(image.at(260, 140), (motor::Rgb8{0, 255, 0}))
+            << broken_stage(true) << face << ", the top-right quarter (pixel (260, 140)): expected green" << hint;
+        EXPECT_EQ(image.at(140, 260), (motor::Rgb8{0, 0, 255}))
+            << broken_stage(true) << face << ", the bottom-left quarter (pixel (140, 260)): expected blue" << hint;
+        EXPECT_EQ(image.at(260, 260), (motor::Rgb8{255, 255, 255}))
+            << broken_stage(true) << face << ", the bottom-right quarter (pixel (260, 260)): expected white" << hint;
     }
 }
 
