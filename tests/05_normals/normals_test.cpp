@@ -529,7 +529,9 @@ TEST(Program, WritesItsFiles) {
     test::points(4);
     const fs::path dir = test::output_dir();
     const test::ProgramRun run = test::run_chapter("--out '" + dir.string() + "'");
-    ASSERT_EQ(run.exit_code, 0) << run.err;
+    ASSERT_EQ(run.exit_code, 0)
+        << "the chapter program stopped with exit code " << run.exit_code << ", expected 0; it said: "
+        << run.err;
     for (const char* name : {"bunny_flat_lit.png", "bunny_normals.png", "cube_area_vs_angle.png",
                              "bunny_area_vs_angle.png", "cube_area_vs_angle.csv"}) {
         EXPECT_TRUE(fs::exists(dir / name)) << name;
@@ -577,7 +579,9 @@ TEST(Program, FlatLitBunnyMatchesItsGolden) {
     test::points(5);
     const fs::path dir = test::output_dir();
     const test::ProgramRun run = test::run_chapter("--out '" + dir.string() + "'");
-    ASSERT_EQ(run.exit_code, 0) << run.err;
+    ASSERT_EQ(run.exit_code, 0)
+        << "the chapter program stopped with exit code " << run.exit_code << ", expected 0; it said: "
+        << run.err;
     // Threshold: RMSE ≤ 1 (8-bit units) and ≤ 0.5% of pixels off by more than 1, which lets a
     // handful of edge pixels change with a legitimate rounding change, no more.
     test::expect_matches_golden(read_image(dir / "bunny_flat_lit.png"), "05_normals_bunny_flat_lit",

@@ -33,14 +33,24 @@ std::string rgb(const glm::dvec3& v) {
     return text;
 }
 
-/// The check: each channel of `actual` within `tolerance` of `expected`; on failure, `what`
-/// (the case and its hand computation) with both colours, and `hint` after them.
+/// `x` as printf's %g writes it: "1e-06", not the 17 digits of the double nearest to it.
+std::string short_number(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", x);
+    return text;
+}
+
+/// The check: each channel of `actual` within `tolerance` of `expected`. On failure the first
+/// line is `what` up to its first ": " (the case), the two colours; then the rest of `what`
+/// (its hand computation) and `hint`.
 void expect_near(const glm::vec3& actual, const glm::dvec3& expected, double tolerance, const std::string& what,
                  const std::string& hint = "") {
     const glm::dvec3 off = glm::abs(glm::dvec3(actual) - expected);
+    const std::size_t colon = what.find(": ");
+    const std::string head = what.substr(0, colon), how = colon == std::string::npos ? "" : what.substr(colon + 2);
     EXPECT_TRUE(off.x <= tolerance && off.y <= tolerance && off.z <= tolerance)
-        << what << ": expected the colour " << rgb(expected) << " (±" << tolerance << " per channel), seen "
-        << rgb(glm::dvec3(actual)) << hint;
+        << head << ": expected " << rgb(expected) << ", seen " << rgb(glm::dvec3(actual)) << "\n  "
+        << (how.empty() ? "" : how + " ") << "(±" << short_number(tolerance) << " per channel)" << hint;
 }
 
 /// For a failed model value: the terms the model sums, as the student's term functions give
@@ -388,9 +398,9 @@ TEST(Interpolation, InterpolatingPositionIsInterpolatingLAndO) {
                                                           std::pow(ro, double(context.material.shininess)));
         }
         expect_near(phong_fragment(context, t, b), expected, 2e-5,
-                    "trial " + std::to_string(trial) + ": Phong interpolation at barycentric (" +
+                    "Phong interpolation, trial " + std::to_string(trial) + ", barycentric (" +
                         std::to_string(b.x) + ", " + std::to_string(b.y) + ", " + std::to_string(b.z) +
-                        ") against N, L, O interpolated from the corners: interpolate the position and the normal, "
+                        "): against N, L, O interpolated from the corners; interpolate the position and the normal, "
                         "normalise the normal");
     }
 }

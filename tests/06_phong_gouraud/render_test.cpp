@@ -367,7 +367,9 @@ TEST(Program, WritesItsPictures) {
     test::points(3);
     const fs::path dir = test::output_dir();
     const test::ProgramRun run = test::run_chapter("--repeat 1 --out '" + dir.string() + "'");
-    ASSERT_EQ(run.exit_code, 0) << run.err;
+    ASSERT_EQ(run.exit_code, 0)
+        << "the chapter program stopped with exit code " << run.exit_code << ", expected 0; it said: "
+        << run.err;
     for (const char* name : {"bunny_gouraud_material1", "bunny_phong_material1", "bunny_gouraud_material2",
                              "bunny_phong_material2", "bunny_blinn_material2", "bunny_phong_material2_blue_off"}) {
         const fs::path file = dir / (std::string(name) + ".png");
