@@ -41,21 +41,23 @@ TEST(ClassicMistakes, BlueLightToggleIgnored) {
     motor::test::points(5);
     motor::Scene scene = motor::load_scene(motor::test::asset("scenes/report.json"));
     motor::View view = motor::initial_view(scene);
-    ASSERT_TRUE(view.blue_on);
+    ASSERT_TRUE(view.blue_on) << "initial_view() of the report's scene starts with the blue light on";
     motor::apply_view(scene, view);
     const motor::Framebuffer on = draw(scene, view.camera);
 
     motor::press_keys(view, "B", scene);
-    EXPECT_FALSE(view.blue_on);
+    EXPECT_FALSE(view.blue_on) << "press_keys(view, \"B\") should turn view.blue_on off";
     motor::apply_view(scene, view);
     const motor::Framebuffer off = draw(scene, view.camera);
     EXPECT_FALSE(motor::find_light(scene, "blue")->on)
         << "after B and apply_view(), the scene's blue light is still on: apply_view() must hand "
            "view.blue_on to the light named \"blue\"";
-    EXPECT_TRUE(only_blue_went_down(on, off));
+    EXPECT_TRUE(only_blue_went_down(on, off))
+        << " (the blue light off: red and green stay, blue goes down in more than 1000 pixels)";
 
     motor::press_keys(view, "B", scene);  // and back on
     motor::apply_view(scene, view);
     const motor::Framebuffer again = draw(scene, view.camera);
-    EXPECT_EQ(again.color, on.color);
+    EXPECT_TRUE(again.color == on.color)
+        << "B pressed twice should give the first picture back, bit for bit: the toggle turns the light on again";
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <set>
+#include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
@@ -28,22 +29,30 @@ motor::Scene load(const std::string& relative, const motor::SceneLoadOptions& op
     return motor::load_scene(asset(relative), options);
 }
 
-void expect_same_material(const motor::Material& a, const motor::Material& b) {
-    EXPECT_EQ(a.ambient, b.ambient);
-    EXPECT_EQ(a.diffuse, b.diffuse);
-    EXPECT_EQ(a.specular, b.specular);
-    EXPECT_EQ(a.shininess, b.shininess);
+/// The check: material `a` (`what`, as the scene file gives it) is `b`, coefficient for coefficient.
+void expect_same_material(const motor::Material& a, const motor::Material& b, const std::string& what) {
+    EXPECT_EQ(a.ambient, b.ambient) << what << ": κ_A should be " << b.ambient << ", seen " << a.ambient;
+    EXPECT_EQ(a.diffuse, b.diffuse) << what << ": κ_D should be " << b.diffuse << ", seen " << a.diffuse;
+    EXPECT_EQ(a.specular, b.specular) << what << ": κ_E should be " << b.specular << ", seen " << a.specular;
+    EXPECT_EQ(a.shininess, b.shininess) << what << ": ρ should be " << b.shininess << ", seen " << a.shininess;
 }
 
+/// The check: lighting `a` (the scene file's) is `b` (the report's), light for light.
 void expect_same_lighting(const motor::Lighting& a, const motor::Lighting& b) {
-    EXPECT_EQ(a.ambient, b.ambient);
-    ASSERT_EQ(a.lights.size(), b.lights.size());
+    EXPECT_EQ(a.ambient, b.ambient) << "the scene's ambient light Λ_A should be " << b.ambient << ", seen "
+                                    << a.ambient;
+    ASSERT_EQ(a.lights.size(), b.lights.size()) << "the scene should have the report's " << b.lights.size()
+                                                << " lights, seen " << a.lights.size();
     for (std::size_t i = 0; i < a.lights.size(); ++i) {
-        EXPECT_EQ(a.lights[i].name, b.lights[i].name);
-        EXPECT_EQ(a.lights[i].position, b.lights[i].position);
-        EXPECT_EQ(a.lights[i].color, b.lights[i].color);
-        EXPECT_EQ(a.lights[i].intensity, b.lights[i].intensity);
-        EXPECT_EQ(a.lights[i].on, b.lights[i].on);
+        const std::string light = "light " + std::to_string(i + 1) + " (\"" + b.lights[i].name + "\")";
+        EXPECT_EQ(a.lights[i].name, b.lights[i].name) << light << ": its name, seen \"" << a.lights[i].name << "\"";
+        EXPECT_EQ(a.lights[i].position, b.lights[i].position)
+            << light << ": its world position should be " << b.lights[i].position << ", seen " << a.lights[i].position;
+        EXPECT_EQ(a.lights[i].color, b.lights[i].color)
+            << light << ": its colour should be " << b.lights[i].color << ", seen " << a.lights[i].color;
+        EXPECT_EQ(a.lights[i].intensity, b.lights[i].intensity)
+            << light << ": its intensity should be " << b.lights[i].intensity << ", seen " << a.lights[i].intensity;
+        EXPECT_EQ(a.lights[i].on, b.lights[i].on) << light << ": on should be " << b.lights[i].on;
     }
 }
 
@@ -57,41 +66,64 @@ const double focal_60 = 1.0 / std::tan(3.14159265358979323846 / 6.0);
 TEST(SceneFile, ReportSceneHoldsTheReportsNumbers) {
     motor::test::points(3);
     const motor::Scene scene = load("scenes/report.json");
-    EXPECT_EQ(scene.width, 400);
-    EXPECT_EQ(scene.height, 400);
-    EXPECT_EQ(scene.background, glm::vec3(0.0f));
-    EXPECT_EQ(scene.shading, motor::ShadingMode::phong);
-    ASSERT_EQ(scene.materials.size(), 2u);
-    expect_same_material(scene.materials[0].material, motor::report_material(1));
-    expect_same_material(scene.materials[1].material, motor::report_material(2));
-    EXPECT_NE(scene.materials[0].texture, nullptr);
-    EXPECT_NE(scene.materials[1].texture, nullptr);
+    EXPECT_EQ(scene.width, 400)
+        << "report.json: the image is 400 pixels wide, seen " << scene.width;
+    EXPECT_EQ(scene.height, 400)
+        << "report.json: the image is 400 pixels high, seen " << scene.height;
+    EXPECT_EQ(scene.background, glm::vec3(0.0f))
+        << "report.json: the background is black, seen " << scene.background;
+    EXPECT_EQ(scene.shading, motor::ShadingMode::phong)
+        << "report.json: the shading is phong";
+    ASSERT_EQ(scene.materials.size(), 2u)
+        << "report.json: the report has two materials, seen " << scene.materials.size();
+    expect_same_material(scene.materials[0].material, motor::report_material(1), "report.json's material 1");
+    expect_same_material(scene.materials[1].material, motor::report_material(2), "report.json's material 2");
+    EXPECT_NE(scene.materials[0].texture, nullptr)
+        << "report.json: material 1 has a texture (material1.png), none was loaded";
+    EXPECT_NE(scene.materials[1].texture, nullptr)
+        << "report.json: material 2 has a texture (material2.png), none was loaded";
     expect_same_lighting(scene.lighting, motor::report_lighting());
-    ASSERT_EQ(scene.cameras.size(), 3u);
+    ASSERT_EQ(scene.cameras.size(), 3u)
+        << "report.json: the report has three cameras, seen " << scene.cameras.size();
     for (int k = 1; k <= 3; ++k) {
         EXPECT_EQ(scene.cameras[k - 1].world_to_camera, motor::report_camera(k)) << "camera " << k;
         const motor::Projection& p = scene.cameras[k - 1].projection;
-        EXPECT_EQ(p.kind, motor::ProjectionKind::perspective);
-        EXPECT_NEAR(p.focal, focal_60, 1e-6);
-        EXPECT_EQ(p.near, 0.1f);
-        EXPECT_EQ(p.far, 100.0f);
+        EXPECT_EQ(p.kind, motor::ProjectionKind::perspective)
+            << "report.json: camera " << k << " has a perspective projection";
+        EXPECT_NEAR(p.focal, focal_60, 1e-6)
+            << "report.json: camera " << k << ": a 60° field of view has focal length 1/tan 30° = 1.732051, seen " << p.focal;
+        EXPECT_EQ(p.near, 0.1f)
+            << "report.json: camera " << k << ": near plane 0.1, seen " << p.near;
+        EXPECT_EQ(p.far, 100.0f)
+            << "report.json: camera " << k << ": far plane 100, seen " << p.far;
     }
-    ASSERT_EQ(scene.objects.size(), 1u);
+    ASSERT_EQ(scene.objects.size(), 1u)
+        << "report.json: one object, the bunny; seen " << scene.objects.size();
     const motor::SceneObject& bunny = scene.objects[0];
-    EXPECT_EQ(bunny.mesh.positions.size(), 1839u);
-    EXPECT_EQ(bunny.mesh.triangles.size(), 3674u);
-    EXPECT_EQ(bunny.material, 1);  // material 2 by default
-    EXPECT_EQ(bunny.textured_faces, 72);
-    EXPECT_EQ(bunny.rotation, glm::vec3(0.0f));
-    EXPECT_EQ(bunny.translation, glm::vec3(0.0f));
+    EXPECT_EQ(bunny.mesh.positions.size(), 1839u)
+        << "report.json: the bunny has 1839 positions, seen " << bunny.mesh.positions.size();
+    EXPECT_EQ(bunny.mesh.triangles.size(), 3674u)
+        << "report.json: the bunny has 3674 triangles, seen " << bunny.mesh.triangles.size();
+    EXPECT_EQ(bunny.material, 1)
+        << "report.json: the bunny has material 2 (index 1), seen index " << bunny.material;  // material 2 by default
+    EXPECT_EQ(bunny.textured_faces, 72)
+        << "report.json: 72 of the bunny's faces are textured, seen " << bunny.textured_faces;
+    EXPECT_EQ(bunny.rotation, glm::vec3(0.0f))
+        << "report.json: the bunny is not rotated, seen " << bunny.rotation;
+    EXPECT_EQ(bunny.translation, glm::vec3(0.0f))
+        << "report.json: the bunny is not moved, seen " << bunny.translation;
 
     // And with report.hpp, where the report's scene is stated once: every number of the file
     // is one of its numbers.
     const motor::ReportScene r = motor::report_scene();
-    EXPECT_EQ(scene.width, r.width);
-    EXPECT_EQ(scene.height, r.height);
-    EXPECT_EQ(scene.background, r.background);
-    EXPECT_EQ(static_cast<int>(scene.cameras.size()), r.camera_count);
+    EXPECT_EQ(scene.width, r.width)
+        << "report.json: its width should be report_scene()'s " << r.width;
+    EXPECT_EQ(scene.height, r.height)
+        << "report.json: its height should be report_scene()'s " << r.height;
+    EXPECT_EQ(scene.background, r.background)
+        << "report.json: its background should be report_scene()'s " << r.background;
+    EXPECT_EQ(static_cast<int>(scene.cameras.size()), r.camera_count)
+        << "report.json: report_scene() has " << r.camera_count << " cameras";
     for (std::size_t i = 0; i < scene.cameras.size(); ++i) {
         const motor::Projection& p = scene.cameras[i].projection;
         // Through perspective_fov(), at run time like the scene's: a constant the compiler folds
@@ -100,18 +132,25 @@ TEST(SceneFile, ReportSceneHoldsTheReportsNumbers) {
         EXPECT_EQ(p.near, r.near) << "camera " << i + 1;
         EXPECT_EQ(p.far, r.far) << "camera " << i + 1;
     }
-    ASSERT_EQ(scene.materials.size(), r.materials.size());
+    ASSERT_EQ(scene.materials.size(), r.materials.size())
+        << "report.json: report_scene() has " << r.materials.size() << " materials";
     for (std::size_t i = 0; i < r.materials.size(); ++i) {
         const motor::SceneMaterial& m = scene.materials[i];
         const motor::ReportMaterial& want = r.materials[i];
-        EXPECT_EQ(m.name, want.name);
-        EXPECT_EQ(m.material.ambient, glm::vec3(want.ambient));
-        EXPECT_EQ(m.material.diffuse, glm::vec3(want.diffuse));
-        EXPECT_EQ(m.material.specular, glm::vec3(want.specular));
-        EXPECT_EQ(m.material.shininess, want.shininess);
+        EXPECT_EQ(m.name, want.name)
+            << "report.json: material " << i + 1 << " is named \"" << want.name << "\", seen \"" << m.name << "\"";
+        EXPECT_EQ(m.material.ambient, glm::vec3(want.ambient))
+            << "report.json: material " << i + 1 << ": κ_A " << want.ambient << ", seen " << m.material.ambient;
+        EXPECT_EQ(m.material.diffuse, glm::vec3(want.diffuse))
+            << "report.json: material " << i + 1 << ": κ_D " << want.diffuse << ", seen " << m.material.diffuse;
+        EXPECT_EQ(m.material.specular, glm::vec3(want.specular))
+            << "report.json: material " << i + 1 << ": κ_E " << want.specular << ", seen " << m.material.specular;
+        EXPECT_EQ(m.material.shininess, want.shininess)
+            << "report.json: material " << i + 1 << ": ρ " << want.shininess << ", seen " << m.material.shininess;
         EXPECT_TRUE(m.texture_path.string().ends_with(std::string(want.texture))) << m.texture_path;
     }
-    EXPECT_EQ(bunny.material, r.bunny_material - 1);
+    EXPECT_EQ(bunny.material, r.bunny_material - 1)
+        << "report.json: the bunny has the report's material " << r.bunny_material << ", seen index " << bunny.material;
     // Cameras 1 and 3 exactly as printed; camera 2 as intended (chapter 02), from the same numbers.
     for (int k : {1, 3}) {
         const motor::ReportCamera& c = r.cameras[static_cast<std::size_t>(k - 1)];
@@ -121,18 +160,28 @@ TEST(SceneFile, ReportSceneHoldsTheReportsNumbers) {
             EXPECT_EQ(scene.cameras[k - 1].world_to_camera[3][row], c.translation[row]) << "camera " << k;
         }
     }
-    EXPECT_EQ(glm::vec3(scene.cameras[1].world_to_camera[3]), r.camera2_translation);
-    EXPECT_NEAR(scene.cameras[1].world_to_camera[2][0], std::sin(glm::radians(double(r.camera2_degrees))), 1e-7);
-    EXPECT_EQ(scene.lighting.ambient, r.ambient);
+    EXPECT_EQ(glm::vec3(scene.cameras[1].world_to_camera[3]), r.camera2_translation)
+        << "report.json: camera 2's translation should be " << r.camera2_translation << ", seen " << glm::vec3(scene.cameras[1].world_to_camera[3]);
+    EXPECT_NEAR(scene.cameras[1].world_to_camera[2][0], std::sin(glm::radians(double(r.camera2_degrees))), 1e-7)
+        << "report.json: camera 2 as intended (chapter 02) turns by " << r.camera2_degrees << "°: its entry [2][0] is the sine of that";
+    EXPECT_EQ(scene.lighting.ambient, r.ambient)
+        << "report.json: the ambient light should be " << r.ambient << ", seen " << scene.lighting.ambient;
     for (std::size_t i = 0; i < r.lights.size(); ++i) {
-        EXPECT_EQ(scene.lighting.lights[i].name, r.lights[i].name);
-        EXPECT_EQ(scene.lighting.lights[i].position, r.lights[i].position);
-        EXPECT_EQ(scene.lighting.lights[i].color, r.lights[i].color);
-        EXPECT_EQ(scene.lighting.lights[i].on, r.lights[i].starts_on);
+        EXPECT_EQ(scene.lighting.lights[i].name, r.lights[i].name)
+            << "report.json: light " << i + 1 << " is named \"" << r.lights[i].name << "\"";
+        EXPECT_EQ(scene.lighting.lights[i].position, r.lights[i].position)
+            << "report.json: light " << i + 1 << " is at " << r.lights[i].position << ", seen " << scene.lighting.lights[i].position;
+        EXPECT_EQ(scene.lighting.lights[i].color, r.lights[i].color)
+            << "report.json: light " << i + 1 << " has the colour " << r.lights[i].color << ", seen " << scene.lighting.lights[i].color;
+        EXPECT_EQ(scene.lighting.lights[i].on, r.lights[i].starts_on)
+            << "report.json: light " << i + 1 << " starts " << (r.lights[i].starts_on ? "on" : "off");
     }
-    EXPECT_EQ(bunny.textured_faces, r.textured_faces);
-    EXPECT_EQ(motor::key_turn_degrees, r.rotation_step_degrees);
-    EXPECT_EQ(bunny.path.filename(), std::filesystem::path(r.mesh).filename());
+    EXPECT_EQ(bunny.textured_faces, r.textured_faces)
+        << "report.json: " << r.textured_faces << " textured faces, seen " << bunny.textured_faces;
+    EXPECT_EQ(motor::key_turn_degrees, r.rotation_step_degrees)
+        << "a press of R turns by " << r.rotation_step_degrees << "°, seen " << motor::key_turn_degrees;
+    EXPECT_EQ(bunny.path.filename(), std::filesystem::path(r.mesh).filename())
+        << "report.json: the mesh is " << r.mesh << ", seen " << bunny.path;
 }
 
 // The 72 textured faces are chapter 07's patch: the faces nearest to the bunny's vertex
@@ -152,12 +201,15 @@ TEST(SceneFile, ReportTexturePatchIsTheFacesNearestCameraOne) {
         if (motor::carries_texture(mesh.triangles[t]))
             got.insert(static_cast<int>(t));
         else
-            for (const motor::Corner& c : mesh.triangles[t].corners) EXPECT_EQ(c.uv, -1);
-    EXPECT_EQ(got, want);
+            for (const motor::Corner& c : mesh.triangles[t].corners) EXPECT_EQ(c.uv, -1)
+                << "face " << t << " is not in the patch: its corners keep uv index -1, seen " << c.uv;
+    EXPECT_EQ(got, want)
+        << "report.json: the textured faces should be chapter 07's patch, the 72 faces nearest the vertex nearest camera 1's eye (faces_nearest(), nearest_position())";
     for (int t : got)
         for (const motor::Corner& c : mesh.triangles[t].corners) {
             const glm::vec2 uv = mesh.uvs[c.uv];
-            EXPECT_TRUE(uv.x >= 0 && uv.x <= 1 && uv.y >= 0 && uv.y <= 1);
+            EXPECT_TRUE(uv.x >= 0 && uv.x <= 1 && uv.y >= 0 && uv.y <= 1)
+                << "report.json: face " << t << " has the uv " << uv << ", outside the unit square [0, 1]²";
         }
 }
 
@@ -165,43 +217,71 @@ TEST(SceneFile, ReportTexturePatchIsTheFacesNearestCameraOne) {
 TEST(SceneFile, BenchSceneIsTheDesignScene) {
     motor::test::points(3);
     const motor::Scene scene = load("scenes/bench.json");
-    ASSERT_EQ(scene.cameras.size(), 1u);
+    ASSERT_EQ(scene.cameras.size(), 1u)
+        << "bench.json (the benchmark scene of DESIGN.md): one camera, seen " << scene.cameras.size();
     EXPECT_EQ(scene.cameras[0].world_to_camera,
-              glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -2.5f)));
+              glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -2.5f)))
+        << "bench.json (the benchmark scene of DESIGN.md): the camera is the translation (0, 0, -2.5), seen " << scene.cameras[0].world_to_camera;
     const motor::Projection& p = scene.cameras[0].projection;
-    EXPECT_EQ(p.kind, motor::ProjectionKind::perspective);
-    EXPECT_NEAR(p.focal, focal_60, 1e-6);
-    EXPECT_EQ(p.near, 0.1f);
-    EXPECT_EQ(p.far, 100.0f);
-    EXPECT_EQ(scene.shading, motor::ShadingMode::phong);
-    EXPECT_EQ(scene.specular, motor::SpecularModel::phong);
-    EXPECT_EQ(scene.cull, motor::CullMode::none);
-    EXPECT_EQ(scene.interpolation, motor::Interpolation::perspective);
-    EXPECT_EQ(scene.background, glm::vec3(0.0f));
-    ASSERT_EQ(scene.materials.size(), 1u);
+    EXPECT_EQ(p.kind, motor::ProjectionKind::perspective)
+        << "bench.json (the benchmark scene of DESIGN.md): a perspective projection";
+    EXPECT_NEAR(p.focal, focal_60, 1e-6)
+        << "bench.json (the benchmark scene of DESIGN.md): a 60° field of view, focal length 1.732051, seen " << p.focal;
+    EXPECT_EQ(p.near, 0.1f)
+        << "bench.json (the benchmark scene of DESIGN.md): near plane 0.1, seen " << p.near;
+    EXPECT_EQ(p.far, 100.0f)
+        << "bench.json (the benchmark scene of DESIGN.md): far plane 100, seen " << p.far;
+    EXPECT_EQ(scene.shading, motor::ShadingMode::phong)
+        << "bench.json (the benchmark scene of DESIGN.md): Phong shading";
+    EXPECT_EQ(scene.specular, motor::SpecularModel::phong)
+        << "bench.json (the benchmark scene of DESIGN.md): the Phong highlight (not Blinn)";
+    EXPECT_EQ(scene.cull, motor::CullMode::none)
+        << "bench.json (the benchmark scene of DESIGN.md): no culling";
+    EXPECT_EQ(scene.interpolation, motor::Interpolation::perspective)
+        << "bench.json (the benchmark scene of DESIGN.md): perspective-correct interpolation";
+    EXPECT_EQ(scene.background, glm::vec3(0.0f))
+        << "bench.json (the benchmark scene of DESIGN.md): a black background, seen " << scene.background;
+    ASSERT_EQ(scene.materials.size(), 1u)
+        << "bench.json (the benchmark scene of DESIGN.md): one material, seen " << scene.materials.size();
     const motor::Material m = scene.materials[0].material;
-    EXPECT_EQ(m.ambient, glm::vec3(0.23125f));
-    EXPECT_EQ(m.diffuse, glm::vec3(0.2775f));
-    EXPECT_EQ(m.specular, glm::vec3(0.773911f));
-    EXPECT_EQ(m.shininess, 89.6f);
-    EXPECT_EQ(scene.materials[0].texture, nullptr);
-    EXPECT_EQ(scene.lighting.ambient, glm::vec3(1.0f));
-    ASSERT_EQ(scene.lighting.lights.size(), 2u);
-    EXPECT_EQ(scene.lighting.lights[0].position, glm::vec3(2, 2, 2));
+    EXPECT_EQ(m.ambient, glm::vec3(0.23125f))
+        << "bench.json (the benchmark scene of DESIGN.md): material 2's κ_A 0.23125, seen " << m.ambient;
+    EXPECT_EQ(m.diffuse, glm::vec3(0.2775f))
+        << "bench.json (the benchmark scene of DESIGN.md): material 2's κ_D 0.2775, seen " << m.diffuse;
+    EXPECT_EQ(m.specular, glm::vec3(0.773911f))
+        << "bench.json (the benchmark scene of DESIGN.md): material 2's κ_E 0.773911, seen " << m.specular;
+    EXPECT_EQ(m.shininess, 89.6f)
+        << "bench.json (the benchmark scene of DESIGN.md): material 2's ρ 89.6, seen " << m.shininess;
+    EXPECT_EQ(scene.materials[0].texture, nullptr)
+        << "bench.json (the benchmark scene of DESIGN.md): no texture";
+    EXPECT_EQ(scene.lighting.ambient, glm::vec3(1.0f))
+        << "bench.json (the benchmark scene of DESIGN.md): ambient light (1, 1, 1), seen " << scene.lighting.ambient;
+    ASSERT_EQ(scene.lighting.lights.size(), 2u)
+        << "bench.json (the benchmark scene of DESIGN.md): two lights, seen " << scene.lighting.lights.size();
+    EXPECT_EQ(scene.lighting.lights[0].position, glm::vec3(2, 2, 2))
+        << "bench.json (the benchmark scene of DESIGN.md): light 1 at (2, 2, 2), seen " << scene.lighting.lights[0].position;
     EXPECT_EQ(scene.lighting.lights[0].color * scene.lighting.lights[0].intensity,
-              glm::vec3(1, 1, 1));
-    EXPECT_EQ(scene.lighting.lights[1].position, glm::vec3(-2, 0, 1));
+              glm::vec3(1, 1, 1))
+        << "bench.json (the benchmark scene of DESIGN.md): light 1 is white, radiance (1, 1, 1)";
+    EXPECT_EQ(scene.lighting.lights[1].position, glm::vec3(-2, 0, 1))
+        << "bench.json (the benchmark scene of DESIGN.md): light 2 at (-2, 0, 1), seen " << scene.lighting.lights[1].position;
     EXPECT_EQ(scene.lighting.lights[1].color * scene.lighting.lights[1].intensity,
-              glm::vec3(0, 0, 1));
-    EXPECT_TRUE(scene.lighting.lights[0].on && scene.lighting.lights[1].on);
+              glm::vec3(0, 0, 1))
+        << "bench.json (the benchmark scene of DESIGN.md): light 2 is blue, radiance (0, 0, 1)";
+    EXPECT_TRUE(scene.lighting.lights[0].on && scene.lighting.lights[1].on)
+        << "bench.json (the benchmark scene of DESIGN.md): both lights on";
 
     // The mesh: bounding-box centre at the origin, farthest vertex at 1 (checked in double),
     // no rotation, area-weighted vertex normals, no textured face.
-    ASSERT_EQ(scene.objects.size(), 1u);
+    ASSERT_EQ(scene.objects.size(), 1u)
+        << "bench.json (the benchmark scene of DESIGN.md): one object, seen " << scene.objects.size();
     const motor::SceneObject& o = scene.objects[0];
-    EXPECT_EQ(o.rotation, glm::vec3(0.0f));
-    EXPECT_EQ(o.translation, glm::vec3(0.0f));
-    EXPECT_EQ(o.textured_faces, 0);
+    EXPECT_EQ(o.rotation, glm::vec3(0.0f))
+        << "bench.json (the benchmark scene of DESIGN.md): the bunny is not rotated, seen " << o.rotation;
+    EXPECT_EQ(o.translation, glm::vec3(0.0f))
+        << "bench.json (the benchmark scene of DESIGN.md): the bunny is not moved, seen " << o.translation;
+    EXPECT_EQ(o.textured_faces, 0)
+        << "bench.json (the benchmark scene of DESIGN.md): no textured face, seen " << o.textured_faces;
     glm::dvec3 lo(1e30), hi(-1e30);
     for (const glm::vec3& q : o.mesh.positions)
         lo = glm::min(lo, glm::dvec3(q)), hi = glm::max(hi, glm::dvec3(q));
@@ -209,11 +289,16 @@ TEST(SceneFile, BenchSceneIsTheDesignScene) {
     double farthest = 0;
     for (const glm::vec3& q : o.mesh.positions)
         farthest = std::max(farthest, glm::length(glm::dvec3(q) - centre));
-    EXPECT_NEAR(centre.x, 0.0, 1e-6);
-    EXPECT_NEAR(centre.y, 0.0, 1e-6);
-    EXPECT_NEAR(centre.z, 0.0, 1e-6);
-    EXPECT_NEAR(farthest, 1.0, 1e-6);
-    EXPECT_EQ(o.mesh.normals, motor::vertex_normals(o.mesh, motor::NormalWeighting::area));
+    EXPECT_NEAR(centre.x, 0.0, 1e-6)
+        << "bench.json (the benchmark scene of DESIGN.md): the bunny's bounding-box centre is the origin, seen " << centre;
+    EXPECT_NEAR(centre.y, 0.0, 1e-6)
+        << "bench.json (the benchmark scene of DESIGN.md): the bunny's bounding-box centre is the origin, seen " << centre;
+    EXPECT_NEAR(centre.z, 0.0, 1e-6)
+        << "bench.json (the benchmark scene of DESIGN.md): the bunny's bounding-box centre is the origin, seen " << centre;
+    EXPECT_NEAR(farthest, 1.0, 1e-6)
+        << "bench.json (the benchmark scene of DESIGN.md): the bunny's farthest vertex is 1 from the centre (unit radius), seen " << farthest;
+    EXPECT_EQ(o.mesh.normals, motor::vertex_normals(o.mesh, motor::NormalWeighting::area))
+        << "bench.json (the benchmark scene of DESIGN.md): the bunny's normals are its area-weighted vertex normals (chapter 05)";
 }
 
 // Gouraud lights each vertex once: the bunny's corners are 1,839 distinct vertices (one
@@ -221,28 +306,36 @@ TEST(SceneFile, BenchSceneIsTheDesignScene) {
 TEST(SceneFile, ShadingVerticesAreTheDistinctPositionNormalPairs) {
     motor::test::points(2);
     const motor::Scene bunny = load("scenes/report.json");
-    EXPECT_EQ(bunny.objects[0].vertices.size(), 1839u);
+    EXPECT_EQ(bunny.objects[0].vertices.size(), 1839u)
+        << "report.json: Gouraud lights each of the bunny's 1839 (position, normal) pairs once, seen " << bunny.objects[0].vertices.size() << " shading vertices";
     const motor::Scene cube = load("scenes/cube.json");
     const motor::SceneObject& o = cube.objects[0];
-    EXPECT_EQ(o.vertices.size(), 24u);
+    EXPECT_EQ(o.vertices.size(), 24u)
+        << "cube.json: the cube with face normals has 6 faces × 4 corners = 24 (position, normal) pairs, seen " << o.vertices.size() << " shading vertices";
     std::set<std::pair<int, int>> distinct;
     for (std::size_t t = 0; t < o.mesh.triangles.size(); ++t)
         for (int k = 0; k < 3; ++k) {
             const motor::Corner& c = o.mesh.triangles[t].corners[k];
             const motor::ShadingVertex& v = o.vertices[o.triangle_vertices[t][k]];
-            EXPECT_EQ(v.position, c.position);
-            EXPECT_EQ(v.normal, c.normal);
+            EXPECT_EQ(v.position, c.position)
+                << "cube, triangle " << t << " corner " << k << ": its shading vertex should have the corner's position index " << c.position << ", seen " << v.position;
+            EXPECT_EQ(v.normal, c.normal)
+                << "cube, triangle " << t << " corner " << k << ": its shading vertex should have the corner's normal index " << c.normal << ", seen " << v.normal;
             distinct.insert({c.position, c.normal});
         }
-    EXPECT_EQ(distinct.size(), o.vertices.size());
+    EXPECT_EQ(distinct.size(), o.vertices.size())
+        << "cube: " << distinct.size() << " distinct (position, normal) pairs, but " << o.vertices.size() << " shading vertices: one vertex per distinct pair, no more";
     // Face normals on the cube: each is ±x, ±y or ±z exactly, pointing away from the centre.
     for (const motor::Triangle& t : o.mesh.triangles) {
         const glm::vec3 n = o.mesh.normals[t.corners[0].normal];
-        EXPECT_EQ(std::abs(n.x) + std::abs(n.y) + std::abs(n.z), 1.0f);
+        EXPECT_EQ(std::abs(n.x) + std::abs(n.y) + std::abs(n.z), 1.0f)
+            << "cube.json: a face normal of the cube is ±x, ±y or ±z exactly, seen " << n;
         const auto p = motor::triangle_positions(o.mesh, t);
-        EXPECT_GT(glm::dot(n, p[0] + p[1] + p[2]), 0.0f);
+        EXPECT_GT(glm::dot(n, p[0] + p[1] + p[2]), 0.0f)
+            << "cube.json: the face normal " << n << " points into the cube, expected outward";
     }
-    EXPECT_EQ(o.textured_faces, 12);
+    EXPECT_EQ(o.textured_faces, 12)
+        << "cube.json: all 12 faces are textured, seen " << o.textured_faces;
 }
 
 // The keys of report section 8, played in order.
@@ -250,20 +343,30 @@ TEST(SceneFile, KeysChangeTheViewInOrder) {
     motor::test::points(3);
     const motor::Scene scene = load("scenes/report.json");
     motor::View view = motor::initial_view(scene);
-    EXPECT_EQ(view.camera, 0);
-    EXPECT_TRUE(view.blue_on);
+    EXPECT_EQ(view.camera, 0)
+        << "initial_view(): camera 1 (index 0), seen index " << view.camera;
+    EXPECT_TRUE(view.blue_on)
+        << "initial_view(): the blue light on";
     motor::press_keys(view, "2RbR3B1r", scene);
-    EXPECT_EQ(view.camera, 0);
-    EXPECT_EQ(view.turn_y, 90.0f);
-    EXPECT_TRUE(view.blue_on);
+    EXPECT_EQ(view.camera, 0)
+        << "after 2RbR3B1r: key 1 last picked camera 1 (index 0), seen index " << view.camera;
+    EXPECT_EQ(view.turn_y, 90.0f)
+        << "after 2RbR3B1r: R, R and r are three presses of 30°, turn_y 90, seen " << view.turn_y << " (r is R too: keys in either case)";
+    EXPECT_TRUE(view.blue_on)
+        << "after 2RbR3B1r: b then B toggled the blue light off and on again";
     motor::press_keys(view, "3B", scene);
-    EXPECT_EQ(view.camera, 2);
-    EXPECT_FALSE(view.blue_on);
+    EXPECT_EQ(view.camera, 2)
+        << "after 3: camera 3 (index 2), seen index " << view.camera;
+    EXPECT_FALSE(view.blue_on)
+        << "after B: the blue light off";
     motor::Scene changed = scene;
     motor::apply_view(changed, view);
-    EXPECT_EQ(changed.objects[0].turn_y, 90.0f);
-    EXPECT_FALSE(motor::find_light(changed, "blue")->on);
-    EXPECT_TRUE(motor::find_light(changed, "white")->on);
+    EXPECT_EQ(changed.objects[0].turn_y, 90.0f)
+        << "apply_view() hands the view's turn_y (90) to every object, seen " << changed.objects[0].turn_y;
+    EXPECT_FALSE(motor::find_light(changed, "blue")->on)
+        << "apply_view() hands view.blue_on (off) to the light named \"blue\"";
+    EXPECT_TRUE(motor::find_light(changed, "white")->on)
+        << "apply_view() leaves the white light on: only the one named \"blue\" follows B";
 
     auto message = [&](const std::string& keys, const motor::Scene& s) {
         motor::View v = motor::initial_view(s);
@@ -275,23 +378,31 @@ TEST(SceneFile, KeysChangeTheViewInOrder) {
         return std::string("no error");
     };
     EXPECT_EQ(message("12X3", scene),
-              "key 3 of \"12X3\": unknown key 'X' (the keys are 1, 2, 3, R and B)");
+              "key 3 of \"12X3\": unknown key 'X' (the keys are 1, 2, 3, R and B)")
+        << "press_keys(\"12X3\"): X is not a key; the error names it and its place";
     EXPECT_EQ(message(" ", scene),
-              "key 1 of \" \": unknown key ' ' (the keys are 1, 2, 3, R and B)");
+              "key 1 of \" \": unknown key ' ' (the keys are 1, 2, 3, R and B)")
+        << "press_keys(\" \"): a space is not a key";
     const motor::Scene bench = load("scenes/bench.json");
     EXPECT_EQ(message("2", bench),
-              bench.file + ": key 1 of \"2\": the scene has no camera 2 (it has 1)");
+              bench.file + ": key 1 of \"2\": the scene has no camera 2 (it has 1)")
+        << "bench.json has one camera: key 2 is an error naming the scene file";
 }
 
 // --mesh: the scene's mesh replaced by another file, everything else as the scene says.
 TEST(SceneFile, MeshOverrideReplacesTheMesh) {
     motor::test::points(1);
     const motor::Scene scene = load("scenes/report.json", {"", asset("meshes/cube.obj").string()});
-    ASSERT_EQ(scene.objects.size(), 1u);
-    EXPECT_EQ(scene.objects[0].mesh.triangles.size(), 12u);
-    EXPECT_EQ(scene.objects[0].textured_faces, 12);  // 72 asked for, the cube has 12
-    EXPECT_EQ(scene.objects[0].material, 1);
-    EXPECT_THROW(load("scenes/report.json", {"", "no/such/mesh.obj"}), motor::Error);
+    ASSERT_EQ(scene.objects.size(), 1u)
+        << "report.json with --mesh meshes/cube.obj: one object, seen " << scene.objects.size();
+    EXPECT_EQ(scene.objects[0].mesh.triangles.size(), 12u)
+        << "--mesh meshes/cube.obj replaces the bunny by the cube's 12 triangles, seen " << scene.objects[0].mesh.triangles.size();
+    EXPECT_EQ(scene.objects[0].textured_faces, 12)
+        << "--mesh meshes/cube.obj: 72 textured faces asked for, the cube has 12; seen " << scene.objects[0].textured_faces;  // 72 asked for, the cube has 12
+    EXPECT_EQ(scene.objects[0].material, 1)
+        << "--mesh meshes/cube.obj keeps the scene's material 2 (index 1), seen index " << scene.objects[0].material;
+    EXPECT_THROW(load("scenes/report.json", {"", "no/such/mesh.obj"}), motor::Error)
+        << "--mesh no/such/mesh.obj: load_scene() must throw motor::Error";
 }
 
 namespace {
@@ -337,14 +448,21 @@ std::string with_change(const BadCase& c) {
 
 TEST(SceneFile, BaseSceneOfTheErrorTableIsValid) {
     motor::test::points(1);
-    EXPECT_EQ(error_of(base_scene), "no error");
+    EXPECT_EQ(error_of(base_scene), "no error")
+        << "the small valid scene of the error table must load without an error";
     const motor::Scene s = motor::parse_scene(base_scene, "ok.json", asset("scenes"));
-    EXPECT_EQ(s.width, 64);
-    EXPECT_EQ(s.height, 48);
-    EXPECT_EQ(s.shading, motor::ShadingMode::gouraud);
-    EXPECT_EQ(s.objects[0].mesh.triangles.size(), 4u);
-    EXPECT_EQ(s.lighting.lights[1].color, glm::vec3(0, 0, 1));
-    EXPECT_EQ(s.lighting.lights[0].color, glm::vec3(1, 1, 1));  // the default colour
+    EXPECT_EQ(s.width, 64)
+        << "the valid scene's image is 64 x 48, seen width " << s.width;
+    EXPECT_EQ(s.height, 48)
+        << "the valid scene's image is 64 x 48, seen height " << s.height;
+    EXPECT_EQ(s.shading, motor::ShadingMode::gouraud)
+        << "the valid scene says \"shading\": \"gouraud\"";
+    EXPECT_EQ(s.objects[0].mesh.triangles.size(), 4u)
+        << "the valid scene's mesh is the tetrahedron, 4 triangles; seen " << s.objects[0].mesh.triangles.size();
+    EXPECT_EQ(s.lighting.lights[1].color, glm::vec3(0, 0, 1))
+        << "the valid scene's light \"blue\" has the colour (0, 0, 1), seen " << s.lighting.lights[1].color;
+    EXPECT_EQ(s.lighting.lights[0].color, glm::vec3(1, 1, 1))
+        << "a light without a colour is white, (1, 1, 1); seen " << s.lighting.lights[0].color;  // the default colour
 }
 
 // Every mistake names its place in the file, as the reader would look for it.
@@ -424,38 +542,45 @@ TEST(SceneFile, EachMistakeIsReportedByItsPath) {
     for (const BadCase& c : cases) {
         const std::string got = error_of(with_change(c));
         if (c.message)
-            EXPECT_EQ(got, c.message) << c.where << " = " << c.value;
+            EXPECT_EQ(got, c.message) << "the valid scene with " << c.where << " set to " << c.value
+                                      << " should be refused with a message naming that place";
         else
             EXPECT_EQ(
                 got.rfind(
                     "bad.json: materials[0].texture: file not found: textures/none.png (looked in ",
                     0),
                 0u)
-                << got;
+                << "a material's texture file that does not exist: the error names the file; it said: " << got;
     }
 }
 
 // What is not a JSON object with the right shape at all.
 TEST(SceneFile, TextThatIsNotAScene) {
     motor::test::points(2);
-    EXPECT_EQ(error_of("[]"), "bad.json: expected a JSON object {...} at the top of the file");
+    EXPECT_EQ(error_of("[]"), "bad.json: expected a JSON object {...} at the top of the file")
+        << "a scene file that is a JSON list, not an object";
     EXPECT_EQ(
         error_of(""),
         "bad.json:1: not valid JSON: syntax error while parsing value - unexpected end of input; "
-        "expected '[', '{', or a literal");
+        "expected '[', '{', or a literal")
+        << "an empty scene file";
     EXPECT_EQ(error_of("{\n  \"image\": {\"width\": 400,,\n}"),
               "bad.json:2: not valid JSON: syntax error while parsing object key - unexpected ','; "
-              "expected string literal");
+              "expected string literal")
+        << "a scene file with a stray comma on line 2: the error names the line";
     // A number past double's range: JSON has no infinity, and nlohmann refuses to make one
     // (without a place: the line is that of the number it quotes).
     EXPECT_EQ(error_of("{\"background\": [1e999, 0, 0]}"),
-              "bad.json:1: not valid JSON: number overflow parsing '1e999'");
+              "bad.json:1: not valid JSON: number overflow parsing '1e999'")
+        << "a number past double's range in the scene file";
     // A key given twice would silently lose its first value.
     EXPECT_EQ(error_of("{\"shading\": \"flat\", \"shading\": \"phong\"}"),
-              "bad.json: shading: key given twice");
+              "bad.json: shading: key given twice")
+        << "a key given twice would lose its first value silently: it is an error";
     EXPECT_EQ(error_of("{\"lights\": [{\"name\": \"a\"}, {\"name\": \"b\", \"color\": [0, 0, 1], "
                        "\"color\": [1, 1, 1]}]}"),
-              "bad.json: lights[1].color: key given twice");
+              "bad.json: lights[1].color: key given twice")
+        << "a light's colour given twice";
 }
 
 // The files themselves: a missing scene, a folder, a camera list out of reach, and an error
@@ -467,9 +592,11 @@ TEST(SceneFile, FileErrorsPassThrough) {
         motor::load_scene(dir / "none.json");
         ADD_FAILURE() << "no error";
     } catch (const motor::Error& e) {
-        EXPECT_EQ(std::string(e.what()), (dir / "none.json").string() + ": scene file not found");
+        EXPECT_EQ(std::string(e.what()), (dir / "none.json").string() + ": scene file not found")
+            << "a scene file that does not exist";
     }
-    EXPECT_THROW(motor::load_scene(dir), motor::Error);
+    EXPECT_THROW(motor::load_scene(dir), motor::Error)
+        << "a folder given as the scene file: load_scene() must throw motor::Error";
 
     const auto bad_obj = asset("meshes/bad/nan_vertex.obj");
     std::string obj_message;
@@ -478,15 +605,18 @@ TEST(SceneFile, FileErrorsPassThrough) {
     } catch (const motor::Error& e) {
         obj_message = e.what();
     }
-    ASSERT_FALSE(obj_message.empty());
+    ASSERT_FALSE(obj_message.empty())
+        << "the test's own premise: meshes/bad/nan_vertex.obj is refused by load_obj()";
     nlohmann::json j = nlohmann::json::parse(base_scene);
     j["meshes"][0]["path"] = bad_obj.string();
     // The mesh's own message, after the scene key that named the file.
-    EXPECT_EQ(error_of(j.dump()), "bad.json: meshes[0].path: " + obj_message);
+    EXPECT_EQ(error_of(j.dump()), "bad.json: meshes[0].path: " + obj_message)
+        << "a bad mesh file named by the scene: the OBJ reader's message after the scene key that names the file";
     try {
         motor::load_scene(asset("scenes/report.json"), {"", bad_obj.string()});
         ADD_FAILURE() << "no error";
     } catch (const motor::Error& e) {
-        EXPECT_EQ(std::string(e.what()), asset("scenes/report.json").string() + ": meshes[0].path: " + obj_message);
+        EXPECT_EQ(std::string(e.what()), asset("scenes/report.json").string() + ": meshes[0].path: " + obj_message)
+            << "--mesh with a bad mesh file: the OBJ reader's message after the scene key";
     }
 }
