@@ -20,6 +20,7 @@ find_package(tinyobjloader CONFIG REQUIRED)   # no version: Debian's says "2rc10
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # libstb.so holds the implementations
 find_package(nlohmann_json CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)          # the programs' options (common/plumbing/src/cli.cpp)
 find_package(GTest CONFIG REQUIRED)
 find_package(benchmark CONFIG)
 # Optional: chapter 08's window (--window, make view; libsdl2-dev). Without it the rest builds.

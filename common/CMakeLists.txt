@@ -39,6 +39,8 @@ target_compile_definitions(motor_course PRIVATE MOTOR_ASSETS_DIR="${PROJECT_SOUR
 target_compile_definitions(motor_course PUBLIC GLM_ENABLE_EXPERIMENTAL)
 
 motor_layer(motor_plumbing plumbing motor_course)
+# CLI11 parses the programs' words behind cli.hpp, whose users never see it.
+target_link_libraries(motor_plumbing PRIVATE CLI11::CLI11)
 motor_layer(motor_measure measure motor_course)
 motor_layer(motor_fast fast motor_course)
 

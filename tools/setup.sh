@@ -10,6 +10,7 @@ packages=(
   libstb-dev                     # PNG out (stb_image_write) and texture in (stb_image)
   libglm-dev                     # vectors and matrices
   nlohmann-json3-dev             # scene files (chapter 08)
+  libcli11-dev                   # the programs' options and --help
   libgtest-dev libgmock-dev      # graded suites
   libbenchmark-dev               # micro-benchmarks
   libsdl2-dev                    # chapter 08's window (--window, make view; optional at build time)

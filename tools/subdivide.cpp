@@ -20,6 +20,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include <unistd.h>
+
 #include <glm/vec3.hpp>
 
 #include "motor/cli.hpp"
@@ -145,14 +147,31 @@ void write_obj(const Soup& soup, const std::filesystem::path& path, const std::s
     motor::write_text_file(text, path);
 }
 
+/// The count of levels done and the time the rest should take: each level makes four times
+/// the triangles of the one before and takes about four times as long, and the final check of
+/// the edges and the writing take about five times the last level (measured: 0.7 s for the
+/// level that makes 940,544 triangles, then 2.5 s and 1.0 s). On a terminal one line, redrawn
+/// in place; otherwise a line a level.
+void report_level(int done, int levels, double level_ms, std::size_t triangles) {
+    static const bool terminal = isatty(fileno(stdout)) != 0;
+    double left_ms = 0.0, last_ms = level_ms;
+    for (int k = done; k < levels; ++k) left_ms += (last_ms *= 4.0);
+    left_ms += 5.0 * last_ms;
+    std::printf("%s  level %d/%d: %zu triangles in %.0f ms, ~%.1f s left (the levels, the check, the writing)%s",
+                terminal ? "\r\033[K" : "", done, levels, triangles, level_ms, left_ms / 1000.0,
+                terminal && done < levels ? "" : "\n");
+    std::fflush(stdout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    return motor::run_program("subdivide", argc, argv, [](motor::Args& args) {
-        const std::string in_path = args.text("in", "");
-        const std::string out_path = args.text("out", "");
-        const int levels = args.integer("levels", 2, 0, 4);
-        args.finish();
+    return motor::run_program("subdivide", "4-to-1 midpoint subdivision of a triangle mesh (make assets-large).",
+                              argc, argv, [](motor::Options& options) {
+        const std::string& in_path = options.text("in", "FILE.obj", "", "the mesh to subdivide (required)");
+        const std::string& out_path = options.text("out", "FILE.obj", "", "the OBJ file written (required)");
+        const int& levels = options.integer("levels", 2, 0, 4, "levels of subdivision, each 4 times the triangles");
+        options.parse();
         if (in_path.empty() || out_path.empty())
             throw motor::Error("", "usage: subdivide --in FILE.obj --out FILE.obj [--levels N]");
         // Before the mesh is read: --out X naming --in X overwrote the input.
@@ -169,7 +188,11 @@ int main(int argc, char** argv) {
         motor::report_stage("load", clock.ms(), in_path + ": " + describe(soup));
 
         clock.restart();
-        for (int level = 0; level < levels; ++level) soup = subdivide_once(soup);
+        for (int level = 1; level <= levels; ++level) {
+            motor::Stopwatch level_clock;
+            soup = subdivide_once(soup);
+            report_level(level, levels, level_clock.ms(), soup.triangles.size());
+        }
         motor::report_stage("subdivide", clock.ms(),
                             std::to_string(levels) + " levels: " + describe(soup));
 

@@ -118,11 +118,14 @@ void write(const motor::Image& image, const std::filesystem::path& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    return motor::run_program("chapter-01", argc, argv, [](motor::Args& args) {
-        const std::string assets = args.text("assets", "");
-        const std::filesystem::path out = args.text("out", "out/chapter-01");
-        const std::string mesh_name = args.text("mesh", "meshes/bunny.obj");
-        args.finish();
+    return motor::run_program("chapter-01", "Chapter 01: load an OBJ file, say what is in it, draw its vertices and edges.",
+                              argc, argv, [](motor::Options& cli) {
+        const std::string& assets = cli.assets();
+        const std::string& out_name = cli.text("out", "DIR", "out/chapter-01", "the folder the pictures go to");
+        const std::string& mesh_name = cli.text("mesh", "FILE", "meshes/bunny.obj",
+                                                "the OBJ file, in the assets folder or as a path");
+        cli.parse();
+        const std::filesystem::path out = out_name;
 
         // [load]
         const std::filesystem::path path = motor::find_asset(mesh_name, assets);

@@ -166,12 +166,14 @@ void tag_panel(motor::Svg& svg, const Panel& panel, const View& view,
 }  // namespace
 
 int main(int argc, char** argv) {
-    return motor::run_program("chapter-02", argc, argv, [](motor::Args& args) {
+    return motor::run_program("chapter-02", "Chapter 02: the world-to-camera matrices of eq. (1) and Fig. 3.",
+                              argc, argv, [](motor::Options& cli) {
         const motor::ReportScene scene = motor::report_scene();
-        const std::string assets = args.text("assets", "");
-        const std::filesystem::path out = args.text("out", "out/chapter-02");
-        const std::string mesh_name = args.text("mesh", std::string(scene.mesh));
-        args.finish();
+        const std::string& assets = cli.assets();
+        const std::string& out_name = cli.text("out", "DIR", "out/chapter-02", "the folder the pictures go to");
+        const std::string& mesh_name = cli.text("mesh", "FILE", std::string(scene.mesh), "the OBJ drawn in Fig. 3");
+        cli.parse();
+        const std::filesystem::path out = out_name;
 
         motor::Stopwatch watch;
         motor::Mesh mesh = motor::load_obj(motor::find_asset(mesh_name, assets));

@@ -248,13 +248,16 @@ motor::Svg w_zero_figure(float focal, float near) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    return motor::run_program("chapter-03", argc, argv, [](motor::Args& args) {
+    return motor::run_program("chapter-03", "Chapter 03: camera space to clip space to the device, and clipping.",
+                              argc, argv, [](motor::Options& cli) {
         const motor::ReportScene scene = motor::report_scene();
-        const std::string assets = args.text("assets", "");
-        const std::filesystem::path out = args.text("out", "out/chapter-03");
-        const std::string mesh_name = args.text("mesh", std::string(scene.mesh));
-        const auto [width, height] = args.size("size", {scene.width, scene.height});
-        args.finish();
+        const std::string& assets = cli.assets();
+        const std::string& out_name = cli.text("out", "DIR", "out/chapter-03", "the folder the pictures go to");
+        const std::string& mesh_name = cli.text("mesh", "FILE", std::string(scene.mesh),
+                                                "the OBJ, normalised as the bunny is");
+        const auto& [width, height] = cli.size("size", {scene.width, scene.height}, "the device; the aspect follows");
+        cli.parse();
+        const std::filesystem::path out = out_name;
 
         motor::Stopwatch watch;
         motor::Mesh mesh = motor::load_obj(motor::find_asset(mesh_name, assets));

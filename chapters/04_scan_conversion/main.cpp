@@ -215,19 +215,24 @@ Svg edge_buffer_figure(const std::array<glm::vec2, 3>& p, int w, int h) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    return run_program("chapter-04", argc, argv, [](Args& args) {
-        const std::string assets = args.text("assets", "");
-        const fs::path out = args.text("out", "out/chapter-04");
-        const std::string mesh_name = args.text("mesh", "meshes/bunny.obj");
-        const auto [width, height] = args.size("size", {400, 400});
-        const int frames = args.integer("frames", 15, 1, 1000);
+    return run_program("chapter-04", "Chapter 04: scan conversion through the edge buffer, the depth test, Fig. 2.",
+                       argc, argv, [](Options& cli) {
+        const std::string& assets = cli.assets();
+        const std::string& out_name = cli.text("out", "DIR", "out/chapter-04", "the folder the pictures go to");
+        const std::string& mesh_name = cli.text("mesh", "FILE", "meshes/bunny.obj", "the OBJ to fill");
+        const auto& [width, height] = cli.size("size", {400, 400}, "the device");
+        const int& frames = cli.integer("frames", 15, 1, 1000, "frames the scan conversion is timed over; the median is printed");
+        const bool& cull = cli.on_off("cull", true, "cull back faces");
+        const std::string& stepping = cli.choice("stepping", "direct", {"direct", "incremental"},
+                                                 "edges evaluated at each row, or stepped");
+        const int& subpixel = cli.integer("subpixel", 8, -1, max_subpixel_bits,
+                                          "bits of sub-pixel snapping; -1 turns snapping off");
+        cli.parse();
+        const fs::path out = out_name;
         RasterOptions options;
-        options.cull = args.on_off("cull", true) ? CullMode::back : CullMode::none;
-        options.stepping = args.choice("stepping", "direct", {"direct", "incremental"}) == "direct"
-                               ? EdgeStepping::direct
-                               : EdgeStepping::incremental;
-        options.subpixel_bits = args.integer("subpixel", 8, -1, max_subpixel_bits);
-        args.finish();
+        options.cull = cull ? CullMode::back : CullMode::none;
+        options.stepping = stepping == "direct" ? EdgeStepping::direct : EdgeStepping::incremental;
+        options.subpixel_bits = subpixel;
         std::printf("chapter-04: scan conversion of %s at %dx%d, camera 1\n", mesh_name.c_str(), width, height);
 
         Stopwatch clock;

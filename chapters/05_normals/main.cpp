@@ -147,13 +147,17 @@ void wrote(const fs::path& path) { std::printf("  wrote %s\n", path.string().c_s
 }  // namespace
 
 int main(int argc, char** argv) {
-    return run_program("chapter-05", argc, argv, [](Args& args) {
-        const std::string assets = args.text("assets", "");
-        const fs::path out = args.text("out", "out/chapter-05");
-        const std::string mesh_name = args.text("mesh", "meshes/bunny.obj");
-        const bool angle = args.choice("weighting", "area", {"area", "angle"}) == "angle";
-        const bool recompute = args.flag("recompute");
-        args.finish();
+    return run_program("chapter-05", "Chapter 05: face and vertex normals, area- and angle-weighted.",
+                       argc, argv, [](Options& cli) {
+        const std::string& assets = cli.assets();
+        const std::string& out_name = cli.text("out", "DIR", "out/chapter-05", "the folder the pictures go to");
+        const std::string& mesh_name = cli.text("mesh", "FILE", "meshes/bunny.obj", "the OBJ whose normals are drawn");
+        const std::string& weighting_name = cli.choice("weighting", "area", {"area", "angle"},
+                                                       "how face normals are weighted into vertex normals");
+        const bool& recompute = cli.flag("recompute", "ignore the OBJ's own normals");
+        cli.parse();
+        const fs::path out = out_name;
+        const bool angle = weighting_name == "angle";
         const NormalWeighting weighting = angle ? NormalWeighting::angle : NormalWeighting::area;
         std::printf("chapter-05: normals of %s (%s-weighted)\n", mesh_name.c_str(), angle ? "angle" : "area");
 

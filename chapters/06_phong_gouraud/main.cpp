@@ -137,17 +137,21 @@ Image render_mistake(const Setup& setup, Mistake mistake, const Material& materi
 }  // namespace
 
 int main(int argc, char** argv) {
-    return run_program("chapter-06", argc, argv, [](Args& args) {
+    return run_program("chapter-06", "Chapter 06: the Phong model, Gouraud and Phong shading, the classic mistakes.",
+                       argc, argv, [](Options& cli) {
         const ReportScene scene = report_scene();
-        const std::string assets = args.text("assets", "");
-        const fs::path out = args.text("out", "out/chapter-06");
-        const std::string mesh_name = args.text("mesh", std::string(scene.mesh));
-        const int camera = args.integer("camera", 1, 1, scene.camera_count);
-        const auto [width, height] = args.size("size", {scene.width, scene.height});
-        const bool angle = args.choice("weighting", "area", {"area", "angle"}) == "angle";
-        const int repeat = args.integer("repeat", 5, 1, 1000);
-        const CullMode cull = *parse_enum<CullMode>(args.choice("cull", "back", enum_names<CullMode>()));
-        args.finish();
+        const std::string& assets = cli.assets();
+        const std::string& out_name = cli.text("out", "DIR", "out/chapter-06", "the folder the pictures go to");
+        const std::string& mesh_name = cli.text("mesh", "FILE", std::string(scene.mesh), "the OBJ to shade");
+        const int& camera = cli.integer("camera", 1, 1, scene.camera_count, "the report's camera");
+        const auto& [width, height] = cli.size("size", {scene.width, scene.height}, "the image");
+        const std::string& weighting = cli.choice("weighting", "area", {"area", "angle"}, "the vertex normals");
+        const int& repeat = cli.integer("repeat", 5, 1, 1000, "timed renders per picture; the median is printed");
+        const std::string& cull_name = cli.choice("cull", "back", enum_names<CullMode>(), "the faces culled");
+        cli.parse();
+        const fs::path out = out_name;
+        const bool angle = weighting == "angle";
+        const CullMode cull = *parse_enum<CullMode>(cull_name);
         std::printf("chapter-06: %s from camera %d, %dx%d, both lights on\n", mesh_name.c_str(), camera,
                     width, height);
 

@@ -147,15 +147,19 @@ void write_assets(const fs::path& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    return run_program("chapter-07", argc, argv, [](Args& args) {
-        const std::string assets = args.text("assets", "");
-        const fs::path out = args.text("out", "out/chapter-07");
-        const std::string mesh_name = args.text("mesh", "meshes/bunny.obj");
-        const std::string assets_out = args.text("write-assets", "");
+    return run_program("chapter-07", "Chapter 07: textures, affine and perspective-correct; Figs. 4, 5, 6 and 8.",
+                       argc, argv, [](Options& cli) {
+        const std::string& assets = cli.assets();
+        const std::string& out_name = cli.text("out", "DIR", "out/chapter-07", "the folder the pictures go to");
+        const std::string& mesh_name = cli.text("mesh", "FILE", "meshes/bunny.obj", "the mesh of the patch figure");
+        const std::string& assets_out = cli.text("write-assets", "DIR", "",
+                                                 "write checker.png, material1.png and material2.png to DIR and stop");
+        const std::string& filter = cli.choice("filter", "bilinear", enum_names<Filter>(), "the texture filter");
+        const int& face_count = cli.integer("faces", 72, 1, 1 << 24, "faces of the textured patch on the bunny");
+        cli.parse();
+        const fs::path out = out_name;
         Sampler sampler;
-        sampler.filter = *parse_enum<Filter>(args.choice("filter", "bilinear", enum_names<Filter>()));
-        const int face_count = args.integer("faces", 72, 1, 1 << 24);
-        args.finish();
+        sampler.filter = *parse_enum<Filter>(filter);
 
         if (!assets_out.empty()) {
             write_assets(assets_out);

@@ -206,38 +206,57 @@ constexpr Figure figures[] = {
 }  // namespace
 
 int main(int argc, char** argv) {
-    return motor::run_program("chapter-08", argc, argv, [](motor::Args& args) {
-        const std::string assets = args.text("assets", "");
-        const bool out_given = args.has("out");
-        const std::string out = args.text("out", "out/chapter-08");
-        Request r;
-        r.scene = args.text("scene", r.scene);
+    return motor::run_program("chapter-08", "Chapter 08: the full scene: a scene file, the report's keys, Figs. 8, 9 and 10.",
+                              argc, argv, [](motor::Options& cli) {
+        const std::string& assets = cli.assets();
+        const std::string& out = cli.text("out", "FILE.png|DIR", "out/chapter-08", "one image, or the folder");
+        const Request defaults;
+        const std::string& scene_name =
+            cli.text("scene", "FILE", defaults.scene, "a scene file, in the assets folder or as a path");
         // Up to what a scene file may hold; prepare() checks the scene's own count, so a
         // scene with four cameras can be seen from camera 4.
-        r.camera = args.integer("camera", 1, 1, 1 << 20);
-        r.material = args.integer("material", 0, 1, 1 << 20);
-        if (args.has("shading"))
-            r.shading = motor::parse_enum<motor::ShadingMode>(
-                args.choice("shading", "phong", motor::enum_names<motor::ShadingMode>()));
-        r.rotate_y = args.number("rotate-y", 0.0f);
-        if (args.has("blue")) r.blue = args.on_off("blue", true);
-        r.keys = args.text("keys", "");
-        if (args.has("size")) r.size = args.size("size", {400, 400});
-        r.mesh = args.text("mesh", "");
-        const bool window = args.flag("window");
+        const int& camera = cli.integer("camera", defaults.camera, 1, 1 << 20, "the camera, 1 to the scene's count");
+        const int& material = cli.integer("material", 1, 1, 1 << 20, "the material of every mesh, 1 to the scene's count");
+        const std::string& shading = cli.choice("shading", "phong", motor::enum_names<motor::ShadingMode>(),
+                                                "where the model is evaluated");
+        const float& rotate_y = cli.number("rotate-y", "DEG", defaults.rotate_y, "turn about y before any key");
+        const bool& blue = cli.on_off("blue", true, "the blue light");
+        const std::string& keys = cli.text("keys", "SEQ", "", "key presses in order: the report's 1 2 3 R B, Motor's M S T");
+        const std::pair<int, int>& size = cli.size("size", {400, 400}, "the image; the aspect follows");
+        const std::string& mesh = cli.text("mesh", "FILE", "", "read every mesh of the scene from this OBJ instead");
+        for (const char* from_the_scene : {"material", "shading", "blue", "size"})
+            cli.describe_default(from_the_scene, "the scene's");
+        const bool& window = cli.flag("window", "open the window instead of writing an image");
         chapter08::WindowOptions window_options;
-        window_options.overlay = args.on_off("overlay", window_options.overlay);
-        const int frames = args.integer("frames", 0, 1, max_timed_frames);
+        const bool& overlay = cli.on_off("overlay", window_options.overlay, "the window's text overlay");
+        const int& frames = cli.integer("frames", 0, 1, max_timed_frames,
+                                        "time N frames after a warm-up and print their median");
+        cli.describe_default("frames", "");
+        const std::string& renderer = cli.choice("renderer", "fast", {"fast", "plain"}, "the renderer --frames times");
+        const int& threads = cli.integer("threads", 0, 0, 256, "the fast renderer's threads; 0: every core");
+        cli.parse();
+
+        Request r;
+        r.scene = scene_name;
+        r.camera = camera;
+        if (cli.given("material")) r.material = material;
+        if (cli.given("shading")) r.shading = motor::parse_enum<motor::ShadingMode>(shading);
+        r.rotate_y = rotate_y;
+        if (cli.given("blue")) r.blue = blue;
+        r.keys = keys;
+        if (cli.given("size")) r.size = size;
+        r.mesh = mesh;
+        window_options.overlay = overlay;
         Timed timed;
-        timed.fast = args.choice("renderer", "fast", {"fast", "plain"}) == "fast";
-        if (timed.fast && !chapter08::FrameRenderer::fast_available() && args.has("renderer"))
+        timed.fast = renderer == "fast";
+        if (timed.fast && !chapter08::FrameRenderer::fast_available() && cli.given("renderer"))
             throw motor::Error("", "--renderer fast: this tree has no fast renderer (a starter copy)");
-        timed.threads = args.integer("threads", 0, 0, 256);
-        const bool one_view = args.has("scene") || args.has("camera") || args.has("material") ||
-                              args.has("shading") || args.has("rotate-y") || args.has("blue") ||
-                              args.has("keys") || args.has("size") || args.has("mesh") ||
-                              args.has("frames") || motor::has_png_extension(out);
-        args.finish();
+        timed.threads = threads;
+        const bool out_given = cli.given("out");
+        bool one_view = motor::has_png_extension(out);
+        for (const char* view_option : {"scene", "camera", "material", "shading", "rotate-y", "blue", "keys", "size",
+                                        "mesh", "frames"})
+            one_view = one_view || cli.given(view_option);
 
         if (window) {
             // The same scene, options and keys as one image, then the keys live (window.hpp).

@@ -37,6 +37,18 @@ if(MOTOR_PYTHON3)
   # no build, under a second; the chapters not yet done are listed in it, not failed).
   add_test(NAME tools.assertion_messages COMMAND ${MOTOR_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/check_messages.py)
   set_tests_properties(tools.assertion_messages PROPERTIES LABELS tools TIMEOUT 60)
+  # Each chapter README's option table lists what the program's --help lists, with the
+  # same defaults (runs each chapter program's --help; well under a second).
+  set(chapter_programs "")
+  foreach(number 01 02 03 04 05 06 07 08)
+    if(TARGET chapter-${number})
+      list(APPEND chapter_programs $<TARGET_FILE:chapter-${number}>)
+    endif()
+  endforeach()
+  add_test(NAME tools.option_tables
+           COMMAND ${MOTOR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_option_tables.py ${PROJECT_SOURCE_DIR}
+                   ${chapter_programs})
+  set_tests_properties(tools.option_tables PROPERTIES LABELS tools TIMEOUT 60)
   # What the grade summary makes of a failure (explanation first, one images folder, every
   # stub named), on the failing cases of support-print-test and on made-up outputs.
   add_test(NAME tools.grade_summary

@@ -49,13 +49,12 @@ void expect_one_line_error(const motor::test::ProgramRun& run, const std::string
     EXPECT_NE(run.err.find(says), std::string::npos) << run.err;
 }
 
-/// Args from words, as main() would get them.
-motor::Args args_of(std::vector<std::string> words) {
-    std::vector<char*> argv;
-    static std::string program = "test";
-    argv.push_back(program.data());
-    for (std::string& w : words) argv.push_back(w.data());
-    return motor::Args(static_cast<int>(argv.size()), argv.data());
+/// `--size` as Options reads it from `words` (argv without the program's name).
+std::pair<int, int> size_of(std::vector<std::string> words) {
+    motor::Options options("test", "", std::move(words));
+    const std::pair<int, int>& size = options.size("size", {1, 1}, "the image");
+    options.parse();
+    return size;
 }
 
 /// A small valid scene: the committed cube, one light, `cameras` cameras, `image` as given.
@@ -82,20 +81,18 @@ double signed_area2(const motor::Mesh& mesh, const motor::Triangle& t) {
 // sscanf("%dx%d") wrapped 4294967696 to 400 and accepted "--size 4294967696x400".
 TEST(HostileCli, SizeThatOverflowsAnIntIsRefused) {
     for (const char* bad : {"4294967696x400", "400x4294967696", "+5x5", " 5x5", "5x 5", "0x10x5", "5x5 "}) {
-        motor::Args args = args_of({"--size", bad});
-        const std::string message = error_of([&] { args.size("size", {1, 1}); });
+        const std::string message = error_of([&] { size_of({"--size", bad}); });
         EXPECT_NE(message.find("expected WxH"), std::string::npos) << bad << ": " << message;
     }
-    motor::Args ok = args_of({"--size", "16384x1"});
-    EXPECT_EQ(ok.size("size", {1, 1}), std::make_pair(16384, 1));
+    EXPECT_EQ(size_of({"--size", "16384x1"}), std::make_pair(16384, 1));
+    EXPECT_EQ(size_of({"--size=16384x1"}), std::make_pair(16384, 1));
 }
 
 // 16384x16384 was accepted: chapter-08 then held 8 GB, a smaller machine's OOM killer ends it.
 TEST(HostileCli, SizeAboveThePixelBudgetIsRefusedBeforeAnyAllocation) {
-    motor::Args big = args_of({"--size", "16384x16384"});
-    EXPECT_NE(error_of([&] { big.size("size", {1, 1}); }).find("more than the 67108864"), std::string::npos);
-    motor::Args strip = args_of({"--size", "16384x4096"});
-    EXPECT_EQ(strip.size("size", {1, 1}), std::make_pair(16384, 4096));
+    EXPECT_NE(error_of([] { size_of({"--size", "16384x16384"}); }).find("more than the 67108864"),
+              std::string::npos);
+    EXPECT_EQ(size_of({"--size", "16384x4096"}), std::make_pair(16384, 4096));
     const auto run = run_program(MOTOR_CHAPTER_08, "--size 16384x16384 --out '" +
                                                        (motor::test::output_dir() / "x.png").string() + "'");
     expect_one_line_error(run, "chapter-08", "8192x8192");
