@@ -115,6 +115,15 @@ public:
         return {stats.times.vertex_ms, 0.0, stats.times.raster_ms, 0.0, stats.times.clear_ms};
     }
 
+    /// The vector path (vector_path.hpp) the last frame's loops took: "sse2", "avx2",
+    /// "avx512", or "scalar" for render().
+    const char* vector_path() const {
+#ifdef MOTOR_HAVE_FAST_RENDERER
+        if (fast_) return motor::vector_path_name(kept_.counts().vector_path);
+#endif
+        return "scalar";
+    }
+
     /// The threads the last frame used.
     int threads_used() const {
 #ifdef MOTOR_HAVE_FAST_RENDERER

@@ -178,9 +178,9 @@ void time_frames(const motor::Scene& scene, const motor::View& view, int frames,
     for (const motor::SceneObject& o : scene.objects) mesh += motor::mesh_bytes(o.mesh);
     const std::size_t framebuffer = frame.pixels.size() * sizeof(frame.pixels[0]) + renderer.float_target_bytes();
     constexpr double mb = 1024.0 * 1024.0;
-    std::printf("  renderer %s, %d thread(s); mesh data %.1f MB, framebuffer %.1f MB; peak resident %.1f MB "
-                "after loading",
-                renderer.name(), renderer.threads_used(), mesh / mb, framebuffer / mb,
+    std::printf("  renderer %s, %d thread(s), vector path %s; mesh data %.1f MB, framebuffer %.1f MB; peak "
+                "resident %.1f MB after loading",
+                renderer.name(), renderer.threads_used(), renderer.vector_path(), mesh / mb, framebuffer / mb,
                 loaded_peak / mb);
     if (phase_peak) {
         const double rendering_peak = static_cast<double>(motor::peak_resident_bytes());

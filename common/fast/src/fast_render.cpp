@@ -1,12 +1,14 @@
 #include "motor/fast_render.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cfloat>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -26,16 +28,6 @@
 #include "motor/stopwatch.hpp"
 #include "motor/texture.hpp"
 #include "motor/transform.hpp"
-
-// The loops that carry most of the work are compiled twice, for AVX2 and for the x86-64
-// baseline, and the CPU picks at load time (GCC's function multi-versioning). Both compute
-// the same IEEE operations in the same order, so the image does not depend on the CPU.
-// Sanitizer builds keep one version: their run-time does not expect ifunc resolvers.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__) && !defined(MOTOR_NO_CLONES_TEST)
-#define MOTOR_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define MOTOR_VECTOR_CLONES
-#endif
 
 namespace motor {
 
@@ -397,69 +389,6 @@ namespace {
 
 constexpr std::int32_t fast_vertex = 4;
 
-/// Per vertex: camera space, clip space, the divide, the viewport and snapping, as
-/// object_in_camera(), to_screen() and scan_triangle() do it, and whether the fixed-point
-/// path may take it (finite, inside the near and far planes, |grid coordinate| < 2^23).
-template <bool Perspective>
-MOTOR_VECTOR_CLONES void transform_vertices(const FastMesh& m, const glm::mat4& model_to_camera,
-                        const glm::mat4& camera_to_clip, float width, float height, float scale, std::size_t begin,
-                        std::size_t end, ObjectFrame& f) {
-    // Local copies: the vectoriser then keeps them in registers.
-    const glm::mat4 M = model_to_camera, Q = camera_to_clip;
-    const Viewport viewport{static_cast<int>(width), static_cast<int>(height)};
-    const float* __restrict xs = m.x.data();
-    const float* __restrict ys = m.y.data();
-    const float* __restrict zs = m.z.data();
-    Vec4* __restrict camera = f.camera.data();
-    ObjectFrame::ScreenPoint* __restrict screen = f.screen.data();
-    float* __restrict inv_w = f.inv_w.data();
-    const float limit = 8388608.0f;  // 2^23
-    // No iteration depends on another (the pointers alias nothing), which GCC cannot prove
-    // for this many arrays: say so, so that it vectorises without run-time alias checks.
-    // (`GCC ivdep`, not `omp simd`, which would keep the course's vectors in memory.)
-#pragma GCC ivdep
-    for (std::size_t i = begin; i < end; ++i) {
-        // object_in_camera()'s two products and to_screen(), the course's own functions.
-        const glm::vec4 p = M * glm::vec4(xs[i], ys[i], zs[i], 1.0f);
-        const glm::vec4 q = Q * p;
-        camera[i] = {p.x, p.y, p.z, 0.0f};
-        const int finite = (std::fabs(q.x) <= FLT_MAX) & (std::fabs(q.y) <= FLT_MAX) &
-                           (std::fabs(q.z) <= FLT_MAX) & (std::fabs(q.w) <= FLT_MAX);
-        const int inside = (q.z >= -q.w) & (q.z <= q.w) & (q.w >= min_clip_w);
-        const ScreenVertex v =
-            to_screen(q, viewport, Perspective ? ProjectionKind::perspective : ProjectionKind::orthographic);
-        const float sx = v.x, sy = v.y, iw = v.inv_w, key = v.depth;
-        // snap() on the grid of `scale` steps per pixel, in integers (raster.hpp's grid_round()).
-        const float vx = sx * scale, vy = sy * scale;
-        const int in_grid = (std::fabs(vx) < limit) & (std::fabs(vy) < limit) & (std::fabs(key) <= FLT_MAX) &
-                            (std::fabs(iw) <= FLT_MAX);
-        const float sxc = in_grid ? vx : 0.0f, syc = in_grid ? vy : 0.0f;
-        const std::int32_t ix = grid_round(sxc), iy = grid_round(syc);
-        const int on_grid = (ix < (1 << 23)) & (ix > -(1 << 23)) & (iy < (1 << 23)) & (iy > -(1 << 23));
-        // How many of the fixed-point path's four conditions hold (finite; inside near and
-        // far; on the float grid; the snapped position within ±2^23 grid units): fast_vertex
-        // when all do. A count, because GCC vectorises a sum of conditions, not a conjunction.
-        screen[i] = {ix, iy, key, finite + inside + in_grid + on_grid};
-        inv_w[i] = iw;
-    }
-}
-
-/// Per normal: normal_matrix(model→camera) · n, then safe_normalize(), as object_in_camera().
-MOTOR_VECTOR_CLONES
-void transform_normals(const FastMesh& m, const glm::mat3& normal_to_camera, std::size_t begin, std::size_t end,
-                       ObjectFrame& f) {
-    const glm::mat3 N = normal_to_camera;  // a local copy: kept in registers
-    const float* __restrict xs = m.nx.data();
-    const float* __restrict ys = m.ny.data();
-    const float* __restrict zs = m.nz.data();
-    Vec4* __restrict out = f.normal.data();
-#pragma GCC ivdep
-    for (std::size_t i = begin; i < end; ++i) {
-        const glm::vec3 n = safe_normalize(N * glm::vec3(xs[i], ys[i], zs[i]));
-        out[i] = {n.x, n.y, n.z, 0.0f};
-    }
-}
-
 // ---- the triangle stage -------------------------------------------------------------------
 
 /// raster.hpp's weight_planes(), kept with the first corner and the float steps.
@@ -726,78 +655,135 @@ struct ClassifiedBlock {
     return small ? mask : -1;
 }
 
-/// The cull tests of `n` ≤ ClassifiedBlock::size triangles at once (vectorised: gathers of
-/// their corners), in the order the scalar path applies them: off the fixed-point path,
-/// zero area, culled by the scene, a back face of a closed mesh, a box that holds no pixel
-/// centre.
-MOTOR_VECTOR_CLONES void classify_triangles(const ObjectFrame::ScreenPoint* __restrict screen,
-                                            const std::array<int, 3>* __restrict corners, int n, int bits, int width,
-                                            int height, std::int32_t scene_cull, std::int32_t cull_back,
-                                            std::int32_t back_positive, std::int32_t cull_small,
-                                            ClassifiedBlock& block) {
-    std::int32_t* __restrict out = block.classes.data();
-    std::int32_t* __restrict box_c0 = block.c0.data();
-    std::int32_t* __restrict box_c1 = block.c1.data();
-    std::int32_t* __restrict box_r0 = block.r0.data();
-    std::int32_t* __restrict box_r1 = block.r1.data();
-    std::int32_t* __restrict corner0 = block.i0.data();
-    std::int32_t* __restrict corner1 = block.i1.data();
-    std::int32_t* __restrict corner2 = block.i2.data();
-#pragma omp simd
-    for (int i = 0; i < n; ++i) {
-        const int i0 = corners[i][0], i1 = corners[i][1], i2 = corners[i][2];
-        const std::int32_t ax = screen[i0].gx, ay = screen[i0].gy, bx = screen[i1].gx, by = screen[i1].gy;
-        const std::int32_t cx = screen[i2].gx, cy = screen[i2].gy;
-        const std::int32_t all_fast = (screen[i0].fast + screen[i1].fast + screen[i2].fast) == 3 * fast_vertex;
-        const std::int64_t area = std::int64_t(bx - ax) * (cy - ay) - std::int64_t(cx - ax) * (by - ay);
-        const std::int32_t positive = area > 0, zero = area == 0;
-        // [fast_cull_small]
-        // grid_first_centre() of the box's corners, in 32 bits (|g| < 2^23 on this path).
-        const std::int32_t x_min = std::min(std::min(ax, bx), cx), x_max = std::max(std::max(ax, bx), cx);
-        const std::int32_t y_min = std::min(std::min(ay, by), cy), y_max = std::max(std::max(ay, by), cy);
-        const std::int32_t c0 = std::clamp(grid_first_centre_unclamped(x_min, bits), 0, width);
-        const std::int32_t c1 = std::clamp(grid_first_centre_unclamped(x_max, bits), 0, width);
-        const std::int32_t r0 = std::clamp(grid_first_centre_unclamped(y_min, bits), 0, height);
-        const std::int32_t r1 = std::clamp(grid_first_centre_unclamped(y_max, bits), 0, height);
-        const std::int32_t empty = (c0 >= c1) | (r0 >= r1);
-        std::int32_t k = survives;
-        k = (cull_small & empty) ? box_empty : k;
-        k = (cull_back & (positive == back_positive)) ? back_culled : k;
-        k = (scene_cull & positive) ? scene_culled : k;
-        k = zero ? degenerate_area : k;
-        k = all_fast ? k : needs_slow_path;
-        // [fast_cull_small]
-        out[i] = k;
-        box_c0[i] = c0, box_c1[i] = c1, box_r0[i] = r0, box_r1[i] = r1;
-        corner0[i] = i0, corner1[i] = i1, corner2[i] = i2;
-    }
-}
+/// One row of a tile as shading reads and writes it, indexed by the column in the tile: the
+/// weights the scan stored, and the colours.
+struct TileRow {
+    const float* bx;
+    const float* by;
+    const float* bz;
+    glm::vec3* color;
+};
 
-/// The covered centres of the block's kept triangles whose box holds at most 2 × 2 centres
-/// (small_box_mask(), all at once in a vector loop), in `small_mask`, in the order of `kept`.
-MOTOR_VECTOR_CLONES void small_box_masks(const ObjectFrame::ScreenPoint* __restrict screen, int count, int bits,
-                                         ClassifiedBlock& block) {
-    const std::int32_t* __restrict kept = block.kept.data();
-    const std::int32_t* __restrict classes = block.classes.data();
-    const std::int32_t* __restrict c0s = block.c0.data();
-    const std::int32_t* __restrict c1s = block.c1.data();
-    const std::int32_t* __restrict r0s = block.r0.data();
-    const std::int32_t* __restrict r1s = block.r1.data();
-    // The corners one array each: GCC gathers from these, not through std::array<int, 3>.
-    const std::int32_t* __restrict corner0 = block.i0.data();
-    const std::int32_t* __restrict corner1 = block.i1.data();
-    const std::int32_t* __restrict corner2 = block.i2.data();
-    std::int32_t* __restrict out = block.small_mask.data();
-#pragma omp simd
-    for (int j = 0; j < count; ++j) {
-        const int i = kept[j];
-        const int i0 = corner0[i], i1 = corner1[i], i2 = corner2[i];
-        const std::int32_t c0 = c0s[i], r0 = r0s[i];
-        const std::int32_t mask = small_box_mask(screen[i0].gx, screen[i0].gy, screen[i1].gx, screen[i1].gy,
-                                                 screen[i2].gx, screen[i2].gy, c0, c1s[i] - c0, r0, r1s[i] - r0, bits);
-        out[j] = classes[i] == survives ? mask : -1;
+/// A tile being drawn: its pixels [x0, x0 + w) × [y0, y0 + h) and its buffers. Depth and
+/// colour are the thread's own (row j, column i at j·w + i); the visibility, the weights and
+/// the columns each row reached are the thread's own too, or the frame's when it keeps them
+/// for reshade() (row j, column i at j·stride + i, the reached columns at j·reach_stride).
+struct TileView {
+    int tile = 0, x0 = 0, y0 = 0, w = 0, h = 0;
+    float* depth = nullptr;
+    glm::vec3* color = nullptr;
+    std::int32_t* vis = nullptr;
+    float* bx = nullptr;
+    float* by = nullptr;
+    float* bz = nullptr;
+    std::size_t stride = 0;
+    std::int32_t* lo = nullptr;
+    std::int32_t* hi = nullptr;
+    std::size_t reach_stride = 1;
+
+    /// Row j's weights and colours.
+    TileRow row(int j) const {
+        const std::size_t at = static_cast<std::size_t>(j) * stride;
+        return {bx + at, by + at, bz + at, color + static_cast<std::size_t>(j) * static_cast<std::size_t>(w)};
     }
+    /// Row j's first reached column.
+    std::int32_t& lo_of(int j) const { return lo[static_cast<std::size_t>(j) * reach_stride]; }
+    /// Row j's end of reached columns.
+    std::int32_t& hi_of(int j) const { return hi[static_cast<std::size_t>(j) * reach_stride]; }
+};
+
+/// Where a frame's pixels go: the 8-bit image as it is written, or (for the measuring tools
+/// and the tests of bit identity) a Framebuffer's float colours and depth keys.
+struct FrameOutput {
+    Rgb8* rgb = nullptr;         ///< 8-bit colours, row-major, or null
+    glm::vec3* color = nullptr;  ///< float colours, row-major, or null
+    float* depth = nullptr;      ///< depth keys, row-major, or null
+    int width = 0;
+    glm::vec3 background{0.0f};
+    Rgb8 background8{};          ///< the background as to_8bit() quantises it
+};
+
+/// Corner k of a triangle's corners stored xyz a corner.
+inline glm::vec3 corner(const float* xyz, int k) { return {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}; }
+
+// ---- the vector paths ------------------------------------------------------------------------
+
+// The loops that carry most of the work (fast_kernels.inc) are compiled once for each vector
+// path and chosen when a frame starts: one binary uses AVX-512 where the CPU has it, AVX2 or
+// SSE2 elsewhere (vector_path.hpp). Each copy computes the same IEEE operations in the same
+// order, so the image does not depend on the path.
+// [fast_vector_paths]
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define MOTOR_WIDE_PATHS 1
+namespace path_avx512 {
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512vl,avx512bw,avx512dq,avx2,prefer-vector-width=512")
+#include "fast_kernels.inc"
+#pragma GCC pop_options
+}  // namespace path_avx512
+namespace path_avx2 {
+#pragma GCC push_options
+#pragma GCC target("avx2")
+#include "fast_kernels.inc"
+#pragma GCC pop_options
+}  // namespace path_avx2
+#else
+#define MOTOR_WIDE_PATHS 0
+#endif
+namespace path_sse2 {
+#include "fast_kernels.inc"
+}  // namespace path_sse2
+
+/// The path the loops of the frame being drawn take: set before its threads start, read by
+/// all of them (atomic, so that two frames drawn at once by different threads stay defined).
+std::atomic<VectorPath> active_path{VectorPath::sse2};
+
+#if MOTOR_WIDE_PATHS
+#define MOTOR_ON_PATH(...)                                         \
+    switch (active_path.load(std::memory_order_relaxed)) {        \
+        case VectorPath::avx512: return path_avx512::__VA_ARGS__; \
+        case VectorPath::avx2: return path_avx2::__VA_ARGS__;     \
+        default: return path_sse2::__VA_ARGS__;                   \
+    }
+#else
+#define MOTOR_ON_PATH(...) return path_sse2::__VA_ARGS__;
+#endif
+
+// Each loop called by its name, on the active path.
+template <bool Perspective, class... A>
+void transform_vertices(A&&... a) {
+    MOTOR_ON_PATH(transform_vertices<Perspective>(std::forward<A>(a)...))
 }
+template <class... A>
+void transform_normals(A&&... a) {
+    MOTOR_ON_PATH(transform_normals(std::forward<A>(a)...))
+}
+template <class... A>
+void classify_triangles(A&&... a) {
+    MOTOR_ON_PATH(classify_triangles(std::forward<A>(a)...))
+}
+template <class... A>
+void small_box_masks(A&&... a) {
+    MOTOR_ON_PATH(small_box_masks(std::forward<A>(a)...))
+}
+template <int NL, bool Blinn, bool Tex, bool First, bool Last, class... A>
+void phong_pass(A&&... a) {
+    MOTOR_ON_PATH(phong_pass<NL, Blinn, Tex, First, Last>(std::forward<A>(a)...))
+}
+template <bool Perspective, class... A>
+void interpolate_run(A&&... a) {
+    MOTOR_ON_PATH(interpolate_run<Perspective>(std::forward<A>(a)...))
+}
+template <class... A>
+void depth_test_span(A&&... a) {
+    MOTOR_ON_PATH(depth_test_span(std::forward<A>(a)...))
+}
+template <class... A>
+void resolve_tile(A&&... a) {
+    MOTOR_ON_PATH(resolve_tile(std::forward<A>(a)...))
+}
+#undef MOTOR_ON_PATH
+// [fast_vector_paths]
 
 /// Sets up a triangle that survived the cull pass on the fixed-point path: its covered
 /// centres when its box is small (dropping it when it covers none), its depth plane, and
@@ -1017,15 +1003,6 @@ inline void for_each_span(const DrawnTri& t, const Chunk& chunk, int bits, int y
 
 // ---- shading ----------------------------------------------------------------------------------
 
-/// One row of a tile as shading reads and writes it, indexed by the column in the tile: the
-/// weights the scan stored, and the colours.
-struct TileRow {
-    const float* bx;
-    const float* by;
-    const float* bz;
-    glm::vec3* color;
-};
-
 /// The weights of the triangle seen at pixel `at` of the frame, as scan_triangle() hands
 /// them to its fragment: stepped from the span's start (stored by the scan), then divided
 /// by their sum for perspective-correct weights: raster.hpp's fragment_weights(), written
@@ -1086,110 +1063,6 @@ inline bool specular_negligible(const LightTerms& L, const glm::vec3& c, float c
     return cosine < L.thr[e];
 }
 
-/// The vectorised Phong lights [l0, l0 + NL) over `n` pixels of a row in structure of
-/// arrays: illumination() (shading.hpp) built from its own terms, on vectors of the row's
-/// pixels — except the specular terms, which it leaves out where they are provably below
-/// half an ulp of the colour; a pixel where one may not be is flagged for replay(), which
-/// adds them.
-template <int NL, bool Blinn, bool Tex, bool First, bool Last>
-MOTOR_VECTOR_CLONES void phong_pass(const PhongKernel& K, int l0, int n, RowScratch& s) {
-    const float* __restrict px = s.px.data();
-    const float* __restrict py = s.py.data();
-    const float* __restrict pz = s.pz.data();
-    float* __restrict snx = s.nx.data();
-    float* __restrict sny = s.ny.data();
-    float* __restrict snz = s.nz.data();
-    float* __restrict sox = s.ox.data();
-    float* __restrict soy = s.oy.data();
-    float* __restrict soz = s.oz.data();
-    const float* __restrict ar = s.ar.data();
-    const float* __restrict ag = s.ag.data();
-    const float* __restrict ab = s.ab.data();
-    float* __restrict cr_ = s.cr.data();
-    float* __restrict cg_ = s.cg.data();
-    float* __restrict cb_ = s.cb.data();
-    float* __restrict view_ = s.view.data();
-    float* __restrict flag_ = s.flag.data();
-    float* __restrict ndl_ = s.ndl.data();
-    float* __restrict cs_ = s.cs.data();
-    const std::size_t stride = static_cast<std::size_t>(s.capacity);
-    constexpr SpecularModel model = Blinn ? SpecularModel::blinn_phong : SpecularModel::phong;
-    constexpr int NLa = NL > 0 ? NL : 1;
-    // Locals, not the kernel's members: the vectoriser then keeps them in registers.
-    float position[NLa][3], radiance[NLa][3], off[NLa][3];
-    float has_spec[NLa];
-    const float* thr[NLa];
-    for (int l = 0; l < NL; ++l) {
-        const LightTerms& L = K.lights[static_cast<std::size_t>(l0 + l)];
-        for (int c = 0; c < 3; ++c)
-            position[l][c] = L.light.position[c], radiance[l][c] = L.light.radiance[c], off[l][c] = L.off[c];
-        has_spec[l] = L.has_spec ? 1.0f : 0.0f;
-        thr[l] = L.thr.data();
-    }
-    const Material material = K.material;
-    const glm::vec3 ambient_light = K.ambient_light;
-    // `GCC ivdep`, not `omp simd`: no iteration depends on another, and the course's terms
-    // take their vectors by reference, which `omp simd` would keep in memory, a copy a lane.
-#pragma GCC ivdep
-    for (int i = 0; i < n; ++i) {
-        // Flags are floats 0 or 1, conditions float compares: what GCC vectorises.
-        const glm::vec3 p(px[i], py[i], pz[i]);
-        const glm::vec3 albedo(Tex ? ar[i] : 1.0f, Tex ? ag[i] : 1.0f, Tex ? ab[i] : 1.0f);
-        float nx, ny, nz, ox, oy, oz, cr, cg, cb, view, flag;
-        if constexpr (First) {
-            const glm::vec3 unit = safe_normalize(glm::vec3(snx[i], sny[i], snz[i]));  // phong_fragment()'s
-            nx = unit.x, ny = unit.y, nz = unit.z;
-            const glm::vec3 eye = view_direction(p);
-            ox = eye.x, oy = eye.y, oz = eye.z;
-            view = glm::dot(eye, eye) > 0.0f ? 1.0f : 0.0f;
-            const glm::vec3 ambient = ambient_term(material, albedo, ambient_light);
-            cr = ambient.x, cg = ambient.y, cb = ambient.z;
-            flag = 0.0f;
-        } else {
-            nx = snx[i], ny = sny[i], nz = snz[i];
-            ox = sox[i], oy = soy[i], oz = soz[i];
-            cr = cr_[i], cg = cg_[i], cb = cb_[i];
-            view = view_[i], flag = flag_[i];
-        }
-        const glm::vec3 nrm(nx, ny, nz), o(ox, oy, oz);
-#pragma GCC unroll 4
-        for (int l = 0; l < NL; ++l) {
-            const glm::vec3 dir = light_direction(glm::vec3(position[l][0], position[l][1], position[l][2]), p);
-            const float n_dot_l = glm::dot(nrm, dir);
-            const bool lit = n_dot_l > 0.0f;
-            const glm::vec3 diffuse =
-                diffuse_term(material, albedo, glm::vec3(radiance[l][0], radiance[l][1], radiance[l][2]), n_dot_l);
-            cr = lit ? cr + diffuse.x : cr, cg = lit ? cg + diffuse.y : cg, cb = lit ? cb + diffuse.z : cb;
-            // [fast_specular_flag]
-            const float cosine = specular_cosine(model, nrm, dir, o, n_dot_l);
-            const float mr = cr + off[l][0], mg = cg + off[l][1], mb = cb + off[l][2];
-            float m = mg < mr ? mg : mr;
-            m = mb < m ? mb : m;
-            const std::uint32_t e = (std::bit_cast<std::uint32_t>(m) >> 23) & 255u;
-            // The flag as float arithmetic: GCC does not vectorise this loop when the bools
-            // of several compares are combined into one mask.
-            const float matters = cosine >= thr[l][e] ? 1.0f : 0.0f;
-            const float highlight = (lit ? 1.0f : 0.0f) * view * (cosine > 0.0f ? 1.0f : 0.0f) * has_spec[l];
-            flag = std::max(flag, matters * highlight);
-            // [fast_specular_flag]
-            ndl_[static_cast<std::size_t>(l0 + l) * stride + static_cast<std::size_t>(i)] = n_dot_l;
-            cs_[static_cast<std::size_t>(l0 + l) * stride + static_cast<std::size_t>(i)] = cosine;
-        }
-        if constexpr (!Last) {
-            snx[i] = nx, sny[i] = ny, snz[i] = nz;
-            sox[i] = ox, soy[i] = oy, soz[i] = oz;
-        } else {
-            // The colour as glm::clamp(c, 0, 1) leaves it: min(max(c, 0), 1), in glm's
-            // order of operands (a NaN stays a NaN).
-            cr = cr < 0.0f ? 0.0f : cr, cg = cg < 0.0f ? 0.0f : cg, cb = cb < 0.0f ? 0.0f : cb;
-            cr = 1.0f < cr ? 1.0f : cr, cg = 1.0f < cg ? 1.0f : cg, cb = 1.0f < cb ? 1.0f : cb;
-        }
-        view_[i] = view;
-        cr_[i] = cr, cg_[i] = cg, cb_[i] = cb;
-        flag_[i] = flag;
-    }
-}
-
 /// illumination()'s sum for a flagged pixel, again from its stored dot products and from
 /// its own terms, with every specular term that can matter computed with Math's power.
 template <class Math>
@@ -1241,36 +1114,6 @@ struct ShadeJob {
     bool perspective;
     MathMode math;  ///< the square roots and powers of the illumination model
 };
-
-/// Corner k of a triangle's corners stored xyz a corner.
-inline glm::vec3 corner(const float* xyz, int k) { return {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}; }
-
-/// Phong shading's inputs at `count` consecutive pixels of one run (one triangle), from
-/// the weights the scan stored there (`B*`: the run's first pixel in the frame's arrays):
-/// the perspective divide, then position and normal interpolated (interpolate()), into the
-/// row's arrays from `at`.
-template <bool Perspective>
-MOTOR_VECTOR_CLONES void interpolate_run(const float* __restrict P, const float* __restrict N,
-                                         const float* __restrict Bx, const float* __restrict By,
-                                         const float* __restrict Bz, int count, RowScratch& s, int at) {
-    float* __restrict px = s.px.data() + at;
-    float* __restrict py = s.py.data() + at;
-    float* __restrict pz = s.pz.data() + at;
-    float* __restrict nx = s.nx.data() + at;
-    float* __restrict ny = s.ny.data() + at;
-    float* __restrict nz = s.nz.data() + at;
-    const std::array<glm::vec3, 3> position{corner(P, 0), corner(P, 1), corner(P, 2)};
-    const std::array<glm::vec3, 3> normal{corner(N, 0), corner(N, 1), corner(N, 2)};
-#pragma GCC ivdep
-    for (int j = 0; j < count; ++j) {
-        // stored_weights() and interpolate(), the course's blend.
-        const glm::vec3 b(Bx[j], By[j], Bz[j]);
-        const glm::vec3 bary = Perspective ? b / (b.x + b.y + b.z) : b;
-        const glm::vec3 p = interpolate(position, bary), n = interpolate(normal, bary);
-        px[j] = p.x, py[j] = p.y, pz[j] = p.z;
-        nx[j] = n.x, ny[j] = n.y, nz[j] = n.z;
-    }
-}
 
 /// Shades pixels (columns x[i] of a row of tile `tile`) showing drawn triangles id[i] of one
 /// object; writes their clamped colours into the row's colours. The pixels of one run (the
@@ -1411,34 +1254,6 @@ void fill_background(glm::vec3* out, int n, const glm::vec3& background) {
     for (; i + block <= n; i += block) std::memcpy(static_cast<void*>(out + i), pattern.data(), sizeof pattern);
     for (; i < n; ++i) out[i] = background;
 }
-
-/// A tile being drawn: its pixels [x0, x0 + w) × [y0, y0 + h) and its buffers. Depth and
-/// colour are the thread's own (row j, column i at j·w + i); the visibility, the weights and
-/// the columns each row reached are the thread's own too, or the frame's when it keeps them
-/// for reshade() (row j, column i at j·stride + i, the reached columns at j·reach_stride).
-struct TileView {
-    int tile = 0, x0 = 0, y0 = 0, w = 0, h = 0;
-    float* depth = nullptr;
-    glm::vec3* color = nullptr;
-    std::int32_t* vis = nullptr;
-    float* bx = nullptr;
-    float* by = nullptr;
-    float* bz = nullptr;
-    std::size_t stride = 0;
-    std::int32_t* lo = nullptr;
-    std::int32_t* hi = nullptr;
-    std::size_t reach_stride = 1;
-
-    /// Row j's weights and colours.
-    TileRow row(int j) const {
-        const std::size_t at = static_cast<std::size_t>(j) * stride;
-        return {bx + at, by + at, bz + at, color + static_cast<std::size_t>(j) * static_cast<std::size_t>(w)};
-    }
-    /// Row j's first reached column.
-    std::int32_t& lo_of(int j) const { return lo[static_cast<std::size_t>(j) * reach_stride]; }
-    /// Row j's end of reached columns.
-    std::int32_t& hi_of(int j) const { return hi[static_cast<std::size_t>(j) * reach_stride]; }
-};
 
 /// The buffers of `tile`: the thread's scratch, or the frame's own where it keeps them.
 TileView tile_view(FastFrameData& F, RowScratch& s, int tile) {
@@ -1637,26 +1452,6 @@ int choose_tile_size(const FastOptions& fast) {
 /// Spans at least this long take depth_test_span().
 constexpr int long_span = 8;
 
-/// scan_triangle()'s depth test along `n` pixels of a span, k0 steps from its first centre, as
-/// selects so that it runs as a vector loop: the depth z0 + k·dz (float steps from the span's
-/// first centre) where it is nearer, and there the triangle `id` and its weights b0 + k·db.
-MOTOR_VECTOR_CLONES void depth_test_span(float* __restrict d, std::int32_t* __restrict v, float* __restrict bx,
-                                         float* __restrict by, float* __restrict bz, int n, int k0, float z0, float dz,
-                                         std::int32_t id, glm::vec3 b0, const float (&db)[3]) {
-    const float b0x = b0.x, b0y = b0.y, b0z = b0.z, dbx = db[0], dby = db[1], dbz = db[2];
-#pragma omp simd
-    for (int j = 0; j < n; ++j) {
-        const float k = static_cast<float>(k0 + j);
-        const float z = z0 + dz * k;
-        const bool nearer = z > d[j];
-        d[j] = nearer ? z : d[j];
-        v[j] = nearer ? id : v[j];
-        bx[j] = nearer ? b0x + dbx * k : bx[j];
-        by[j] = nearer ? b0y + dby * k : by[j];
-        bz[j] = nearer ? b0z + dbz * k : bz[j];
-    }
-}
-
 /// Clears what a span [xs, xe) of a row reaches beyond the row's cleared columns [lo, hi):
 /// its depth to "nothing drawn", its visibility to none.
 inline void clear_reached(float* d, std::int32_t* v, std::int32_t& lo, std::int32_t& hi, int xs, int xe) {
@@ -1761,42 +1556,6 @@ void raster_tile(const FastFrameData& F, const TileView& T, RowScratch& s, bool 
     }
 }
 
-/// Where a frame's pixels go: the 8-bit image as it is written, or (for the measuring tools
-/// and the tests of bit identity) a Framebuffer's float colours and depth keys.
-struct FrameOutput {
-    Rgb8* rgb = nullptr;         ///< 8-bit colours, row-major, or null
-    glm::vec3* color = nullptr;  ///< float colours, row-major, or null
-    float* depth = nullptr;      ///< depth keys, row-major, or null
-    int width = 0;
-    glm::vec3 background{0.0f};
-    Rgb8 background8{};          ///< the background as to_8bit() quantises it
-};
-
-/// Writes a finished tile to the output, once: its colours (quantised by the course's
-/// to_8bit(), as Framebuffer::to_image() does, or as floats) and, with `depth`, its depth
-/// keys where spans reached, "nothing drawn" elsewhere.
-MOTOR_VECTOR_CLONES void resolve_tile(const TileView& T, const FrameOutput& out, bool depth) {
-    for (int j = 0; j < T.h; ++j) {
-        const std::size_t at = static_cast<std::size_t>(T.y0 + j) * static_cast<std::size_t>(out.width) +
-                               static_cast<std::size_t>(T.x0);
-        const glm::vec3* __restrict c = T.color + static_cast<std::size_t>(j) * static_cast<std::size_t>(T.w);
-        if (out.rgb) {
-            Rgb8* __restrict o = out.rgb + at;
-            for (int i = 0; i < T.w; ++i) o[i] = {to_8bit(c[i].x), to_8bit(c[i].y), to_8bit(c[i].z)};
-        }
-        if (out.color) std::copy(c, c + T.w, out.color + at);
-        if (depth && out.depth) {
-            constexpr float nothing = -std::numeric_limits<float>::infinity();
-            float* o = out.depth + at;
-            const float* d = T.depth + static_cast<std::size_t>(j) * static_cast<std::size_t>(T.w);
-            const int lo = T.lo_of(j), hi = std::max(lo, T.hi_of(j));
-            std::fill(o, o + lo, nothing);
-            std::copy(d + lo, d + hi, o + lo);
-            std::fill(o + hi, o + T.w, nothing);
-        }
-    }
-}
-
 /// A tile no triangle reaches: the background written once, its depth "nothing drawn", and
 /// its rows marked as reaching no column (what reshade() and object_at() read of a kept frame).
 void resolve_empty_tile(const TileView& T, const FrameOutput& out) {
@@ -1869,6 +1628,8 @@ bool begin_frame(FastFrameData& F, const FastOptions& fast, const RenderOptions&
     F.counts = {};
     F.counts.threads = thread_count(fast);
     F.counts.fell_back = !fast_path_supports(options);
+    F.counts.vector_path = choose_vector_path(fast.vector_path);
+    active_path.store(F.counts.vector_path, std::memory_order_relaxed);
     return F.counts.fell_back;
 }
 
@@ -2126,6 +1887,8 @@ RenderStats reshade_into(const FastScene& prepared, FastFrame& frame, Target& ta
     if (static_cast<int>(F.scratch.size()) < threads) F.scratch.resize(static_cast<std::size_t>(threads));
     for (RowScratch& s : F.scratch) s.reserve(F.tile_size, static_cast<int>(scene.lighting.lights.size()));
     F.counts.powf_calls = 0;
+    F.counts.vector_path = choose_vector_path(fast.vector_path);
+    active_path.store(F.counts.vector_path, std::memory_order_relaxed);
     const SceneCamera& cam = scene.cameras[static_cast<std::size_t>(F.camera)];
     for (ObjectFrame& of : F.objects) of.math = fast.math;  // this call's, as a full frame with `fast` would
     std::vector<ShadeObject> objects = shade_objects(scene, prepared, F, cam.world_to_camera, fast.math);

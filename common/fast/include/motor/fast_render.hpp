@@ -55,6 +55,7 @@
 #include "motor/image.hpp"
 #include "motor/render.hpp"
 #include "motor/scene.hpp"
+#include "motor/vector_path.hpp"
 
 namespace motor {
 
@@ -79,6 +80,9 @@ struct FastOptions {
     /// for reshade() to shade from and for object_at() and triangle_at(). Off, the frame
     /// keeps only its tiles' buffers, and reshade() draws the whole frame again.
     bool keep_visibility = false;
+    /// The vector instructions of its loops (vector_path.hpp): best = the widest the CPU has,
+    /// unless MOTOR_VECTOR_PATH says otherwise. Every path draws the same image.
+    VectorPath vector_path = VectorPath::best;
     /// The square roots and powers of the illumination model. Anything but exact draws a
     /// different image from render()'s: illumination() (shading.hpp) with FastPowMath or
     /// FastMath (fast_math.hpp), everywhere the model is evaluated. Phong shading with
@@ -142,6 +146,7 @@ struct FastCounts {
     int threads = 1;               ///< threads used
     int tiles = 1;                 ///< square tiles
     int tile_size = 0;             ///< their side, in pixels
+    VectorPath vector_path = VectorPath::sse2;  ///< the vector path its loops took
     bool fell_back = false;        ///< the options were drawn by render() instead
 };
 
