@@ -24,6 +24,16 @@ if [[ -s "$small" && -s "$big" ]]; then
 fi
 mkdir -p "$large"
 
+# The steps to do, counted as they go: "[1/2]" (subdivide counts its own levels, with the
+# time they have left).
+steps=0
+[[ -s "$small" ]] || steps=$((steps + 1))
+[[ -s "$big" ]] || steps=$((steps + 1))
+step=0
+started=$SECONDS
+begin_step() { step=$((step + 1)); echo "assets-large [$step/$steps]: $*"; }
+end_step() { echo "assets-large [$step/$steps]: $* ($((SECONDS - started)) s so far)"; }
+
 if [[ ! -s "$small" ]]; then
   command -v apt-get >/dev/null && command -v dpkg >/dev/null ||
     fail "apt-get and dpkg are needed to fetch glmark2-data (a Debian package)"
@@ -31,7 +41,7 @@ if [[ ! -s "$small" ]]; then
   trap 'rm -rf "$tmp"' EXIT
   # apt downloads as the unprivileged user _apt when it can reach the folder.
   chmod 755 "$tmp"
-  echo "assets-large: apt-get download glmark2-data"
+  begin_step "apt-get download glmark2-data"
   if ! (cd "$tmp" && apt-get download -qq glmark2-data >/dev/null 2>&1); then
     # The package lists may be missing or stale (a fresh container): refresh them once.
     sudo=""
@@ -50,13 +60,13 @@ if [[ ! -s "$small" ]]; then
   [[ "$faces" == 69666 ]] || fail "$member has $faces faces, expected 69666 (a different glmark2-data?)"
   # Copy under a temporary name and rename: never a half-written asset.
   cp "$tmp/x/$member" "$small.tmp" && mv "$small.tmp" "$small"
-  echo "assets-large: wrote $small ($(grep -c '^v ' "$small") vertices, $faces triangles, sha256 $(sha256sum "$small" | cut -d' ' -f1))"
+  end_step "wrote $small ($(grep -c '^v ' "$small") vertices, $faces triangles, sha256 $(sha256sum "$small" | cut -d' ' -f1))"
 fi
 
 if [[ ! -s "$big" ]]; then
   [[ -x "$subdivide" ]] ||
     fail "no subdivide tool at $subdivide (build it: cmake --build build --target subdivide)"
-  echo "assets-large: $subdivide --in $small --out $big --levels 2"
+  begin_step "$subdivide --in $small --out $big --levels 2"
   "$subdivide" --in "$small" --out "$big" --levels 2
-  echo "assets-large: wrote $big ($(du -h "$big" | cut -f1))"
+  end_step "wrote $big ($(du -h "$big" | cut -f1))"
 fi

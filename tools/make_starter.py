@@ -51,6 +51,7 @@ from project_files import chapters as chapter_numbers, project_files, read_tree,
 from solution_regions import MARKED_TREES, SUFFIXES, MarkerError, is_marked, regions, strip  # noqa: E402
 from answer_search import answers_in  # noqa: E402
 import grade as grading  # noqa: E402
+from progress import Progress  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 PASS_MARK = 30  # a stripped chapter must score below this
@@ -235,7 +236,9 @@ def cmd_check(args):
     print(f"starter-check: the copy in {tree}; graded from this tree (built in {reference_build} and {scratch}), "
           "and with every solution back by its own make grade")
     failures, table = [], []
+    progress = Progress(len(chapters) + 1)  # each chapter stripped, then every solution back
     for chapter in chapters:
+        progress.start(f"starter-check: chapter {chapter} stripped, grading it and every other chapter")
         step = time.monotonic()
         copy_project(ROOT, tree, [chapter])  # only what changed is written
         summary, scores, built_in, tests = run_grade(
@@ -263,12 +266,12 @@ def cmd_check(args):
         answers = answers_in(starter, reference, chapter)
         failures += [f"chapter {chapter}'s starter copy holds its answer: {a}" for a in answers]
         table.append((chapter, scores, err[0] if err else "", len(stubs), len(unexplained), time.monotonic() - step))
-        print(f"starter-check: chapter {chapter} stripped: {score}/{scores[chapter][1]}; every other chapter "
-              f"{'100' if not changed else 'CHANGED: ' + ' '.join(changed)}; program: "
-              f"{err[0] if err else '(no message)'}; stubs named: {len(stubs)}; failed tests without an "
-              f"explanation: {len(unexplained)}; answers elsewhere in the copy: {len(answers)} "
-              f"[{time.monotonic() - step:.0f} s]")
-        sys.stdout.flush()
+        progress.done(f"starter-check: chapter {chapter} stripped: {score}/{scores[chapter][1]}; every other chapter "
+                      f"{'100' if not changed else 'CHANGED: ' + ' '.join(changed)}; program: "
+                      f"{err[0] if err else '(no message)'}; stubs named: {len(stubs)}; failed tests without an "
+                      f"explanation: {len(unexplained)}; answers elsewhere in the copy: {len(answers)} "
+                      f"[{time.monotonic() - step:.0f} s]")
+    progress.start("starter-check: every solution back, the copy's own make grade")
     copy_project(ROOT, tree, [])
     step = time.monotonic()
     # The copy's own make grade, run in the grading's copy of it (byte for byte the same tree
@@ -281,8 +284,8 @@ def cmd_check(args):
     for c, (score, possible) in restored.items():
         if score != FULL_MARK or possible != FULL_MARK:
             failures.append(f"with every solution back chapter {c} scores {score}/{possible}")
-    print("starter-check: every solution back, the copy's own make grade: "
-          + " ".join(f"{c}:{s}" for c, (s, _) in restored.items()) + f" [{time.monotonic() - step:.0f} s]")
+    progress.done("starter-check: every solution back, the copy's own make grade: "
+                  + " ".join(f"{c}:{s}" for c, (s, _) in restored.items()) + f" [{time.monotonic() - step:.0f} s]")
     summary = {"chapters": {c: {"stripped": {k: v[0] for k, v in s.items()}, "message": m, "stubs": n,
                                 "unexplained": u, "seconds": round(t)} for c, s, m, n, u, t in table},
                "restored": {c: s for c, (s, _) in restored.items()},

@@ -50,6 +50,7 @@ import tomllib
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import project_files  # noqa: E402
 import solution_regions  # noqa: E402
+from progress import Progress  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 CATALOGUE = ROOT / "tests" / "mutants"
@@ -388,8 +389,9 @@ def command_run(args):
     counted = caught = 0
     survivors, broken = [], []
     per_chapter = {}
-    begun = time.monotonic()
-    for k, m in enumerate(mutants, 1):
+    progress = Progress(len(mutants))
+    for m in mutants:
+        progress.start(f"mutants: {m['chapter']} {m['name']}: building and running chapter {m['chapter']}'s suite")
         result, line = try_mutant(m, src, build, args.jobs, args.timeout, work, points[m["chapter"]], right_way)
         equivalent = "equivalent" in m
         if result is None:
@@ -409,10 +411,7 @@ def command_run(args):
             tally = per_chapter.setdefault(m["chapter"], [0, 0])
             tally[0] += bool(result)
             tally[1] += 1
-        elapsed = time.monotonic() - begun
-        left = elapsed / k * (len(mutants) - k)
-        print(f"[{k}/{len(mutants)}, ~{left / 60:.0f} min left] {verdict:8} {m['chapter']} {m['name']}: "
-              f"{m['says']} -- {line}", flush=True)
+        progress.done(f"{verdict:8} {m['chapter']} {m['name']}: {m['says']} -- {line}")
     print("mutants: per chapter: " + ", ".join(f"{ch} {c}/{n}" for ch, (c, n) in sorted(per_chapter.items())))
     if survivors:
         print("mutants: survived: " + ", ".join(survivors))

@@ -49,6 +49,10 @@ if(MOTOR_PYTHON3)
            COMMAND ${MOTOR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_option_tables.py ${PROJECT_SOURCE_DIR}
                    ${chapter_programs})
   set_tests_properties(tools.option_tables PROPERTIES LABELS tools TIMEOUT 60)
+  # The progress line of the long tools (tools/progress.py): a line a step in a log, one
+  # line redrawn on a terminal (about 3 s).
+  add_test(NAME tools.progress COMMAND ${MOTOR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_progress.py)
+  set_tests_properties(tools.progress PROPERTIES LABELS tools TIMEOUT 60)
   # What the grade summary makes of a failure (explanation first, one images folder, every
   # stub named), on the failing cases of support-print-test and on made-up outputs.
   add_test(NAME tools.grade_summary
