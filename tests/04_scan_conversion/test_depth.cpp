@@ -167,6 +167,7 @@ TEST(Depth, InterpolatedKeyIsThePlaneAtPixelCentres) {
             ++checked;
         });
     }
+    ASSERT_GT(checked, 0) << ch04::spans_needed() << ": 200 random triangles on 200 x 200 give no fragment";
     EXPECT_LE(worst, 1e-6) << "the interpolated depth is off the plane through the three snapped corners by up to "
                            << worst << " (relative), expected within 1e-6: is depth interpolated at the pixel "
                               "centre (x + 1/2, y + 1/2), from the snapped corners?";
@@ -274,6 +275,8 @@ TEST(Depth, PerspectiveCorrectWeightsMatchDoublePrecision) {
             worst_affine = std::max(worst_affine, glm::length(screen_weights(f.x, f.y, false) - glm::dvec3(f.bary)));
         });
     }
+    ASSERT_GT(checked + checked_cut + checked_sliver, 0)
+        << ch04::spans_needed() << ": 300 random triangles on 160 x 160 give no fragment";
     EXPECT_LE(worst, 1e-5) << "the perspective-correct weights are off the double-precision solution by up to "
                            << worst << ", expected within 1e-5: weights lambda_k / w_k, renormalised to sum 1";
     EXPECT_LE(worst_cut, 1e-5) << "on triangles cut by the near plane the weights are off by up to " << worst_cut
@@ -356,12 +359,17 @@ TEST(Culling, KeepsExactlyTheFacesTurnedTowardsTheEye) {
     const glm::dvec3 eye(1.9, 1.3, 2.6);
     const glm::mat4 world_to_clip = projection() * world_to_camera(look_at_frame(glm::vec3(eye), {0, 0, 0}, {0, 1, 0}));
     const std::vector<glm::vec4> clip = transform_positions(cube, world_to_clip);
-    for (CullMode mode : {CullMode::back, CullMode::none}) {
+    // Without culling first: when no triangle draws at all, the spans are broken, not culling.
+    for (CullMode mode : {CullMode::none, CullMode::back}) {
         RasterOptions options;
         options.cull = mode;
         std::vector<bool> drawn(12, false);
         draw_mesh(cube, clip, ProjectionKind::perspective, Viewport{64, 64}, options,
                   [&](int t, const Fragment&) { drawn[t] = true; });
+        if (mode == CullMode::none) {
+            ASSERT_GT(std::count(drawn.begin(), drawn.end(), true), 0)
+                << ch04::spans_needed() << ": without culling no triangle of the cube gives a fragment";
+        }
         int front = 0;
         for (int t = 0; t < 12; ++t) {
             const auto& c = cube.triangles[t].corners;

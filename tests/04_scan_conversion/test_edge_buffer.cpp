@@ -329,5 +329,8 @@ TEST(EdgeBuffer, EdgesBeyondTheFixedPointRangeTakeTheFloatPath) {
                 << (expected[i] ? "covered" : "missed") << " on the float path. The left edge is the line x = -4e6: "
                 << "an edge that long overflows the 64-bit exact walk, and must take the float path";
         }
-    EXPECT_GT(covered, 300) << "the triangle covers the device's left part up to its corner (20.25, 17.75)";
+    EXPECT_GT(covered, 300) << "on the float path alone the triangle covers " << covered
+                            << " pixels of 48 x 40, expected over 300 (the device's left part up to its corner "
+                               "(20.25, 17.75))"
+                            << (covered == 0 ? ": nothing is drawn at all" : "");
 }

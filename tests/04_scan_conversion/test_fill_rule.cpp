@@ -176,7 +176,9 @@ void expect_fan_watertight(glm::dvec2 centre, std::uint32_t seed) {
     const Counts c = count(fan.tris, w, h);
     ASSERT_TRUE(c.inside) << "a fan triangle around (" << centre.x << ", " << centre.y
                           << ") put a fragment outside the 400 x 400 device";
-    EXPECT_EQ(c.max_hits(), 1) << "some pixel was hit by two triangles of the fan";
+    EXPECT_EQ(c.max_hits(), 1) << "the pixels of the 1000-triangle fan around (" << centre.x << ", " << centre.y
+                               << ") are hit at most " << c.max_hits() << " times, expected exactly once inside "
+                               << (c.max_hits() == 0 ? "(0: nothing is drawn at all)" : "(a double hit on a spoke)");
     const std::vector<char> inside = inside_mask(fan.rim, w, h);
     long long expected = 0, wrong = 0;
     for (std::size_t i = 0; i < inside.size(); ++i) {
@@ -219,8 +221,10 @@ TEST(FillRule, IncrementalSteppingIsStillWatertight) {
     RasterOptions incremental;
     incremental.stepping = EdgeStepping::incremental;
     const Counts c = count(fan.tris, w, h, incremental);
-    EXPECT_EQ(c.max_hits(), 1) << "with incremental stepping a pixel of the fan is hit " << c.max_hits()
-                               << " times, expected once: the two triangles of a shared edge step it alike";
+    EXPECT_EQ(c.max_hits(), 1) << "with incremental stepping the fan's pixels are hit at most " << c.max_hits()
+                               << " times, expected exactly once inside "
+                               << (c.max_hits() == 0 ? "(0: nothing is drawn at all)"
+                                                     : "(a double hit: the two triangles of a shared edge step it alike)");
     const std::vector<char> inside = inside_mask(fan.rim, w, h);
     int mismatches = 0;
     for (int y = 0; y < h; ++y)
@@ -298,8 +302,9 @@ TEST(FillRule, ReportTruncatingBufferDoubleHitsTheSharedEdge) {
     EXPECT_GT(doubled, 24) << "the report's buffer hits " << doubled << " pixels of a 24-triangle fan twice, "
                            << "expected over 24 (each shared spoke)";
     EXPECT_EQ(count(fan.tris, 64, 64).max_hits(), 1)
-        << "the course's scan converter hits a pixel of the 24-triangle fan " << count(fan.tris, 64, 64).max_hits()
-        << " times, expected once: the top-left rule hits nothing twice";
+        << "the course's scan converter hits the pixels of the 24-triangle fan at most "
+        << count(fan.tris, 64, 64).max_hits() << " times, expected exactly once inside: the top-left rule hits nothing "
+        << "twice" << (count(fan.tris, 64, 64).max_hits() == 0 ? " (0: nothing is drawn at all)" : "");
 }
 
 // The oracle: 1600 random triangles (fixed seed), each compared pixel for pixel with the

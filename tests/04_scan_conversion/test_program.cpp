@@ -50,8 +50,10 @@ TEST(Program, WritesItsFilesAndMatchesGolden) {
             << (depth.pixels[i] == motor::Rgb8{} ? "background" : "covered")
             << " in bunny_depth.png: both images come from the same fragments";
     // The normalised bunny seen from 2 units away with a 60° field of view fills a good part.
-    EXPECT_GT(covered_pixels(flat), 30000) << "the bunny covers " << covered_pixels(flat)
-                                           << " of the 400 x 400 pixels, expected 30000 to 120000";
+    EXPECT_GT(covered_pixels(flat), 30000)
+        << "the bunny covers " << covered_pixels(flat) << " of the 400 x 400 pixels, expected 30000 to 120000"
+        << (covered_pixels(flat) == 0 ? ": nothing is drawn; see test EdgeBuffer.KnownTriangleMatchesHandComputedRows"
+                                      : "");
     EXPECT_LT(covered_pixels(flat), 120000) << "the bunny covers " << covered_pixels(flat)
                                             << " of the 400 x 400 pixels, expected 30000 to 120000";
     motor::test::expect_matches_golden(flat, "04_scan_conversion_bunny_flat", {4.0, 0.1});

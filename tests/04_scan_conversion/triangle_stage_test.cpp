@@ -207,7 +207,8 @@ TEST(TriangleStage, DrawMeshRenderAndFastRendererCountAlike) {
     EXPECT_GT(stats.drawn, 100) << seen << "over 100 drawn";
     EXPECT_GT(stats.culled, 100) << seen << "over 100 culled";
     EXPECT_GT(stats.degenerate, 10) << seen << "over 10 degenerate";
-    EXPECT_GT(stats.fragments, 1000) << seen << "over 1000 fragments";
+    EXPECT_GT(stats.fragments, 1000) << seen << "over 1000 fragments"
+                                     << (stats.fragments == 0 ? ": " + ch04::spans_needed() : std::string());
     EXPECT_GT(stats.clipped_away, 100) << seen << "over 100 clipped away";
     EXPECT_GT(stats.clipped_cut, 0) << seen << "some cut by the near plane";
     EXPECT_EQ(stats.drawn + stats.culled + stats.degenerate + stats.clipped_away, stats.triangles_in)
