@@ -8,6 +8,8 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "motor/camera.hpp"
 #include "motor/error.hpp"
@@ -34,6 +36,33 @@ motor::Framebuffer draw(const motor::Scene& scene, int camera, motor::RenderStat
         motor::render(scene, camera, options ? *options : motor::render_options(scene), frame);
     if (stats) *stats = s;
     return frame;
+}
+
+/// What a frame builds on, each checked on a case worked by hand: "" when all give the hand
+/// value, else a first line naming the broken stage and the test that shows it (streamed
+/// first into a failed check's message, and only evaluated then), so that a wrong picture is
+/// not blamed on the frame when the model matrix or the shading vertices are wrong.
+std::string broken_stage() {
+    try {
+        const glm::vec4 p = motor::model_matrix({90, 0, 0}, {1, 2, 3}, 90) * glm::vec4(0, 1, 0, 1);
+        if (glm::length(glm::vec3(p) - glm::vec3(2, 2, 3)) > 1e-5f)
+            return "this test needs model_matrix(), which is broken: see Transform.ModelMatrixTurnsThenTranslates\n";
+        if (motor::model_matrix({0, 0, 0}, {0, 0, 0}, 360.0f) != glm::mat4(1.0f))
+            return "this test needs model_matrix(), which is broken: see Transform.TwelveTurnsOf30DegreesReturnExactly\n";
+        motor::Mesh one;
+        one.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+        one.normals = {{0, 0, 1}};
+        one.triangles = {motor::Triangle{{{{0, 0}, {1, 0}, {2, 0}}}, 0}};
+        std::vector<motor::ShadingVertex> vertices;
+        std::vector<std::array<int, 3>> corners;
+        motor::build_shading_vertices(one, vertices, corners);
+        if (vertices.size() != 3 || corners.size() != 1)
+            return "this test needs build_shading_vertices(), which is broken: see "
+                   "SceneFile.ShadingVerticesAreTheDistinctPositionNormalPairs\n";
+    } catch (const std::exception& e) {
+        return std::string("this test needs a function that is not ready: ") + e.what() + "\n";
+    }
+    return "";
 }
 
 /// The covered pixels' bounding box: {x_min, y_min, x_max, y_max}, inclusive.
@@ -97,19 +126,24 @@ TEST(FullScene, ThreeCamerasPutTheBunnyWhereThePrintedMatricesSay) {
 
     const glm::dvec2 expected_centre[3] = {
         {200, 200}, {200, 200 - 0.5 * (1.0 / std::tan(pi / 6)) / 2 * 200}, {200, 200}};
-    EXPECT_NEAR(expected_centre[1].y, 113.397, 1e-3);
+    EXPECT_NEAR(expected_centre[1].y, 113.397, 1e-3)
+        << "the test's own hand value (not your code): " << expected_centre[1].y;
     for (int k = 1; k <= 3; ++k) {
         const DCamera cam = report_camera_double(k);
         const glm::dvec2 c = to_device(to_camera(cam, {0, 0, 0}), 400, 400);
-        EXPECT_NEAR(c.x, expected_centre[k - 1].x, 1e-9);
-        EXPECT_NEAR(c.y, expected_centre[k - 1].y, 1e-9);
+        EXPECT_NEAR(c.x, expected_centre[k - 1].x, 1e-9)
+            << "the test's own double-precision camera " << k << " (not your code)";
+        EXPECT_NEAR(c.y, expected_centre[k - 1].y, 1e-9)
+            << "the test's own double-precision camera " << k << " (not your code)";
         // The scene's own matrices put the origin there too.
         const motor::SceneCamera& sc = scene.cameras[k - 1];
         const motor::ScreenVertex v = motor::to_screen(
             motor::projection_matrix(sc.projection) * sc.world_to_camera * glm::vec4(0, 0, 0, 1),
             {400, 400}, motor::ProjectionKind::perspective);
-        EXPECT_NEAR(v.x, c.x, 1e-3) << "camera " << k;
-        EXPECT_NEAR(v.y, c.y, 1e-3) << "camera " << k;
+        EXPECT_NEAR(v.x, c.x, 1e-3) << "camera " << k << ": report.json's matrices put the world origin at x = "
+                                    << v.x << " on the screen, the printed matrix at " << c.x;
+        EXPECT_NEAR(v.y, c.y, 1e-3) << "camera " << k << ": report.json's matrices put the world origin at y = "
+                                    << v.y << " on the screen, the printed matrix at " << c.y;
 
         glm::dvec2 dmin(1e30), dmax(-1e30);
         for (const glm::vec3& p : raw.positions) {
@@ -126,13 +160,21 @@ TEST(FullScene, ThreeCamerasPutTheBunnyWhereThePrintedMatricesSay) {
             return std::clamp(static_cast<int>(std::ceil(at - 0.5)) - 1, 0, 399);
         };
         const auto box = coverage_box(draw(scene, k - 1));
-        EXPECT_NEAR(box[0], first(dmin.x), 1) << "camera " << k;
-        EXPECT_NEAR(box[1], first(dmin.y), 1) << "camera " << k;
-        EXPECT_NEAR(box[2], last(dmax.x), 1) << "camera " << k;
-        EXPECT_NEAR(box[3], last(dmax.y), 1) << "camera " << k;
+        const std::string seen = "camera " + std::to_string(k) + ": the drawn bunny spans columns " +
+                                 std::to_string(box[0]) + "-" + std::to_string(box[2]) + ", rows " +
+                                 std::to_string(box[1]) + "-" + std::to_string(box[3]) + "; its projected vertices " +
+                                 "span columns " + std::to_string(first(dmin.x)) + "-" + std::to_string(last(dmax.x)) +
+                                 ", rows " + std::to_string(first(dmin.y)) + "-" + std::to_string(last(dmax.y)) +
+                                 " (±1)";
+        EXPECT_NEAR(box[0], first(dmin.x), 1) << broken_stage() << seen;
+        EXPECT_NEAR(box[1], first(dmin.y), 1) << broken_stage() << seen;
+        EXPECT_NEAR(box[2], last(dmax.x), 1) << broken_stage() << seen;
+        EXPECT_NEAR(box[3], last(dmax.y), 1) << broken_stage() << seen;
         if (k == 2) {
-            EXPECT_LT(dmin.y, 0.0);  // camera 2 sits low: the ears leave the top of the image
-            EXPECT_EQ(box[1], 0);
+            EXPECT_LT(dmin.y, 0.0)
+                << "the test's own premise: camera 2 puts the ears above the image (not your code)";  // camera 2 sits low: the ears leave the top of the image
+            EXPECT_EQ(box[1], 0)
+                << broken_stage() << "camera 2 sits low: the bunny's ears leave the top of the image, so its first covered row is 0; seen " << box[1];
         }
     }
 }
@@ -180,11 +222,15 @@ TEST(FullScene, CameraThreeIsCameraOneMirroredForASymmetricCube) {
             worst =
                 std::max({worst, std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
         }
-    EXPECT_GT(covered, 20000);
-    EXPECT_EQ(coverage_mismatch, 0);
-    EXPECT_LE(worst, 1);  // float rounding of mirrored sums, at most one 8-bit step
+    EXPECT_GT(covered, 20000)
+        << broken_stage() << "the cube seen by camera 1 covers only " << covered << " pixels, expected more than 20000";
+    EXPECT_EQ(coverage_mismatch, 0)
+        << broken_stage() << coverage_mismatch << " pixels are covered in camera 1's picture but not at the mirrored place in camera 3's (or the other way): camera 3 turns the world half round y";
+    EXPECT_LE(worst, 1)
+        << broken_stage() << "camera 3's picture, mirrored left to right, differs from camera 1's by up to " << worst << " (8-bit), expected at most 1: are the lights and normals in camera space?";  // float rounding of mirrored sums, at most one 8-bit step
     // And it is not trivially so: the cube is off-centre, so the unmirrored images differ.
-    EXPECT_GT(motor::compare_images(ia, ib).pct_diff, 10.0);
+    EXPECT_GT(motor::compare_images(ia, ib).pct_diff, 10.0)
+        << "the test's own premise: the off-centre cube looks different from cameras 1 and 3 before mirroring";
 }
 
 // The blue light is (0,0,1): turning it off can change the blue channel only, and only
@@ -197,12 +243,16 @@ TEST(FullScene, BlueLightOffChangesOnlyTheBlueChannel) {
     const motor::Framebuffer off = draw(scene, 0);
     long long changed = 0;
     for (std::size_t i = 0; i < on.color.size(); ++i) {
-        ASSERT_EQ(on.color[i].r, off.color[i].r);
-        ASSERT_EQ(on.color[i].g, off.color[i].g);
-        ASSERT_LE(off.color[i].b, on.color[i].b);
+        ASSERT_EQ(on.color[i].r, off.color[i].r)
+            << broken_stage() << "pixel (" << i % on.width << ", " << i / on.width << "): red " << on.color[i].r << " with the blue light on, " << off.color[i].r << " off; the blue light (0, 0, 1) adds no red";
+        ASSERT_EQ(on.color[i].g, off.color[i].g)
+            << broken_stage() << "pixel (" << i % on.width << ", " << i / on.width << "): green " << on.color[i].g << " with the blue light on, " << off.color[i].g << " off; the blue light adds no green";
+        ASSERT_LE(off.color[i].b, on.color[i].b)
+            << broken_stage() << "pixel (" << i % on.width << ", " << i / on.width << "): more blue with the blue light off (" << off.color[i].b << ") than on (" << on.color[i].b << ")";
         changed += off.color[i].b < on.color[i].b;
     }
-    EXPECT_GT(changed, 1000);
+    EXPECT_GT(changed, 1000)
+        << broken_stage() << "the blue light off changed only " << changed << " pixels' blue, expected more than 1000: does render() skip a light that is off, and use one that is on?";
 }
 
 // The texture shows on its 72 faces and nowhere else: with a black and with a white 1×1
@@ -220,7 +270,10 @@ TEST(FullScene, TextureOnlyOnTheFacesThatCarryIt) {
     }());
     scene.materials[1].texture = std::make_shared<const motor::Texture>(motor::Texture{1, 1, {glm::vec3(1.0f)}});
     const motor::Framebuffer white = draw(scene, 0, nullptr, options);
-    EXPECT_EQ(white.color, plain.color);
+    EXPECT_TRUE(white.color == plain.color)
+        << broken_stage() << "a white 1x1 texture read nearest gives albedo exactly 1: the picture should be the "
+        << "one with no texture at all, bit for bit (does the texel multiply the specular term, or the colour "
+        << "after lighting?)";
     scene.materials[1].texture = std::make_shared<const motor::Texture>(motor::Texture{1, 1, {glm::vec3(0.0f)}});
     const motor::Framebuffer black = draw(scene, 0, nullptr, options);
 
@@ -230,7 +283,8 @@ TEST(FullScene, TextureOnlyOnTheFacesThatCarryIt) {
     std::vector<motor::Triangle> kept;
     for (const motor::Triangle& t : mesh.triangles)
         if (motor::carries_texture(t)) kept.push_back(t);
-    ASSERT_EQ(kept.size(), 72u);
+    ASSERT_EQ(kept.size(), 72u)
+        << "report.json: 72 faces carry a texture, seen " << kept.size();
     mesh.triangles = kept;
     motor::build_shading_vertices(mesh, patch.objects[0].vertices,
                                   patch.objects[0].triangle_vertices);
@@ -244,8 +298,10 @@ TEST(FullScene, TextureOnlyOnTheFacesThatCarryIt) {
             ++differ;
             outside += !where.covered(x, y);
         }
-    EXPECT_GT(differ, 500);
-    EXPECT_EQ(outside, 0);
+    EXPECT_GT(differ, 500)
+        << broken_stage() << "a black and a white texture differ in only " << differ << " pixels, expected more than 500: are the 72 faces sampled (uv interpolated, the texel as albedo)?";
+    EXPECT_EQ(outside, 0)
+        << broken_stage() << outside << " pixels outside the 72 textured faces changed with the texture: a face without uvs is never sampled";
 }
 
 // What is per vertex is done once per vertex: Gouraud evaluates the model 1,839 times for
@@ -259,19 +315,26 @@ TEST(FullScene, WorkIsDoneOncePerVertexAndCountsAddUp) {
          {motor::ShadingMode::flat, motor::ShadingMode::gouraud, motor::ShadingMode::phong}) {
         scene.shading = mode;
         const motor::Framebuffer f = draw(scene, 0, &stats);
-        EXPECT_EQ(stats.triangles_in, 3674);
-        EXPECT_EQ(stats.drawn + stats.culled + stats.degenerate + stats.clipped_away,
-                  stats.triangles_in);
-        EXPECT_LE(stats.fragments_shaded, stats.fragments);
-        EXPECT_LE(stats.pixels_covered, stats.fragments_shaded);
+        EXPECT_EQ(stats.triangles_in, 3674)
+            << ::testing::PrintToString(mode) << ": the bunny has 3674 triangles in, seen " << stats.triangles_in;
+        EXPECT_EQ(stats.drawn + stats.culled + stats.degenerate + stats.clipped_away, stats.triangles_in)
+            << ::testing::PrintToString(mode) << ": drawn " << stats.drawn << " + culled " << stats.culled
+            << " + degenerate " << stats.degenerate << " + clipped away " << stats.clipped_away
+            << " should add up to the triangles in, " << stats.triangles_in;
+        EXPECT_LE(stats.fragments_shaded, stats.fragments)
+            << ::testing::PrintToString(mode) << ": " << stats.fragments_shaded << " fragments shaded of " << stats.fragments << ": a fragment is shaded at most once";
+        EXPECT_LE(stats.pixels_covered, stats.fragments_shaded)
+            << ::testing::PrintToString(mode) << ": " << stats.pixels_covered << " pixels covered but only " << stats.fragments_shaded << " fragments shaded";
         long long covered = 0;
         for (int y = 0; y < 400; ++y)
             for (int x = 0; x < 400; ++x) covered += f.covered(x, y);
-        EXPECT_EQ(stats.pixels_covered, covered);
+        EXPECT_EQ(stats.pixels_covered, covered)
+            << ::testing::PrintToString(mode) << ": the statistics say " << stats.pixels_covered << " pixels covered, the frame has " << covered;
         const long long expected_lit = mode == motor::ShadingMode::gouraud ? 1839
                                        : mode == motor::ShadingMode::flat  ? stats.drawn
                                                                            : 0;
-        EXPECT_EQ(stats.vertices_lit, expected_lit);
+        EXPECT_EQ(stats.vertices_lit, expected_lit)
+            << broken_stage() << ::testing::PrintToString(mode) << ": the model was evaluated " << stats.vertices_lit << " times before the pixels, expected " << expected_lit << " (Gouraud: once per distinct vertex, 1839; flat: once per drawn triangle; Phong: never)";
     }
 }
 
@@ -285,11 +348,17 @@ TEST(FullScene, BackFaceCullingKeepsTheImageOfAClosedMesh) {
     const motor::Image a = draw(scene, 0, &all).to_image();
     scene.cull = motor::CullMode::back;
     const motor::Image b = draw(scene, 0, &culled).to_image();
-    EXPECT_EQ(all.culled, 0);
-    EXPECT_GT(culled.culled, 3674 / 2);
-    EXPECT_LT(culled.culled, 3674 * 2 / 3);
-    EXPECT_LT(culled.fragments, all.fragments);
-    EXPECT_EQ(a.pixels, b.pixels);
+    EXPECT_EQ(all.culled, 0)
+        << "without culling no triangle is culled, seen " << all.culled;
+    EXPECT_GT(culled.culled, 3674 / 2)
+        << broken_stage() << "back-face culling dropped " << culled.culled << " of 3674 triangles, expected more than half (61% are back faces from camera 1): is the winding tested in screen space?";
+    EXPECT_LT(culled.culled, 3674 * 2 / 3)
+        << broken_stage() << "back-face culling dropped " << culled.culled << " of 3674 triangles, expected fewer than two thirds: front faces dropped too?";
+    EXPECT_LT(culled.fragments, all.fragments)
+        << "culling should leave fewer fragments: " << culled.fragments << " with, " << all.fragments << " without";
+    EXPECT_TRUE(a.pixels == b.pixels)
+        << broken_stage() << "culling back faces changed the picture of the closed bunny: every back face is "
+        << "hidden by a front face, so only back faces may be dropped";
 }
 
 // An eye inside the bunny, near plane 0.1: triangles behind the eye are dropped whole,
@@ -301,11 +370,15 @@ TEST(FullScene, NearPlaneClippingIsCounted) {
         motor::world_to_camera(motor::look_at_frame({0, 0.1f, 0.05f}, {0, 0.1f, -1}, {0, 1, 0}));
     motor::RenderStats stats;
     const motor::Framebuffer f = draw(scene, 0, &stats);
-    EXPECT_GT(stats.clipped_away, 100);
-    EXPECT_GT(stats.clipped_cut, 0);
-    EXPECT_GT(stats.pixels_covered, 1000);
+    EXPECT_GT(stats.clipped_away, 100)
+        << broken_stage() << "an eye inside the bunny: only " << stats.clipped_away << " triangles dropped whole behind the near plane, expected more than 100";
+    EXPECT_GT(stats.clipped_cut, 0)
+        << broken_stage() << "an eye inside the bunny: no triangle was cut by the near plane";
+    EXPECT_GT(stats.pixels_covered, 1000)
+        << broken_stage() << "an eye inside the bunny: only " << stats.pixels_covered << " pixels covered, expected more than 1000";
     for (const glm::vec3& c : f.color)
-        ASSERT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b));
+        ASSERT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b))
+            << broken_stage() << "an eye inside the bunny: a pixel is " << c << ", not finite (a clipped vertex with w = 0?)";
 }
 
 // Chapter 06 draws a lit mesh its own way (Gouraud per corner, not per vertex); the full
@@ -342,11 +415,13 @@ TEST(FullScene, AgreesWithChapter06sDrawLitMesh) {
             motor::draw_lit_mesh(o.mesh, scene->materials[o.material].material, scene->lighting,
                                  scene->cameras[camera].world_to_camera, p, so, theirs);
             const motor::ImageError e = motor::compare_images(ours, theirs.to_image());
-            const std::string what = scene->file + ", shading mode " + std::to_string(static_cast<int>(mode));
+            const std::string what = scene->file + ", " + ::testing::PrintToString(mode) + " shading";
             EXPECT_LE(e.max_abs, 1) << what << ": render() and draw_lit_mesh() differ by up to " << e.max_abs
                                     << " (8-bit) in " << e.pct_diff << "% of the pixels";
-            EXPECT_EQ(e.coverage_mismatch, 0) << what;
-            EXPECT_LT(e.pct_diff, 0.1) << what;
+            EXPECT_EQ(e.coverage_mismatch, 0) << broken_stage() << what << ": render() and draw_lit_mesh() cover "
+                                              << "different pixels (" << e.coverage_mismatch << ")";
+            EXPECT_LT(e.pct_diff, 0.1) << broken_stage() << what << ": render() and draw_lit_mesh() differ in "
+                                       << e.pct_diff << "% of the pixels, expected under 0.1%";
         }
 }
 
@@ -426,7 +501,8 @@ TEST(FullScene, BenchPixelsMatchADoublePrecisionRayCast) {
                 intersect(d, tris[i], static_cast<int>(i), hit);
             const motor::Rgb8 got = image.at(x, y);
             if (hit.triangle < 0) {
-                EXPECT_EQ(got, motor::Rgb8{}) << x << "," << y;
+                EXPECT_EQ(got, motor::Rgb8{}) << broken_stage() << "pixel (" << x << ", " << y << "): the ray cast "
+                                              << "hits nothing there, so the background (black)";
                 continue;
             }
             if (std::min({hit.bary.x, hit.bary.y, hit.bary.z}) < 0.02) continue;
@@ -441,10 +517,14 @@ TEST(FullScene, BenchPixelsMatchADoublePrecisionRayCast) {
             const int diff = std::max(
                 {std::abs(got.r - want[0]), std::abs(got.g - want[1]), std::abs(got.b - want[2])});
             worst = std::max(worst, diff);
-            EXPECT_LE(diff, 1) << "pixel " << x << "," << y;
+            EXPECT_LE(diff, 1) << broken_stage() << "pixel (" << x << ", " << y << "): drawn "
+                               << ::testing::PrintToString(got) << ", the double-precision ray cast with the Phong "
+                               << "model gives Rgb8(" << want[0] << ", " << want[1] << ", " << want[2]
+                               << "), " << diff << " levels apart (expected at most 1)";
             ++checked;
         }
-    EXPECT_GT(checked, 300);
+    EXPECT_GT(checked, 300)
+        << "only " << checked << " grid pixels were compared with the ray cast, expected more than 300";
     RecordProperty("worst_8bit_difference", worst);
 }
 
@@ -463,8 +543,10 @@ TEST(FullScene, CameraOutOfRangeIsAnError) {
     motor::test::points(1);
     const motor::Scene scene = load("scenes/bench.json");
     motor::Framebuffer f(8, 8);
-    EXPECT_THROW(motor::render(scene, 1, motor::render_options(scene), f), motor::Error);
-    EXPECT_THROW(motor::render(scene, -1, motor::render_options(scene), f), motor::Error);
+    EXPECT_THROW(motor::render(scene, 1, motor::render_options(scene), f), motor::Error)
+        << "bench.json has one camera: render() with camera index 1 must throw motor::Error";
+    EXPECT_THROW(motor::render(scene, -1, motor::render_options(scene), f), motor::Error)
+        << "render() with camera index -1 must throw motor::Error";
 }
 
 namespace {
@@ -524,9 +606,12 @@ TEST(FullScene, NormalsFollowACameraThatIsNotARotation) {
         const motor::ImageError e = motor::compare_images(through, by_hand);
         long long covered = 0;
         for (const motor::Rgb8& p : by_hand.pixels) covered += p != motor::Rgb8{};
-        ASSERT_GT(covered, 10000) << shading;
-        EXPECT_EQ(e.coverage_mismatch, 0) << shading;
-        EXPECT_LE(e.max_abs, 1) << shading << ": drawn through the shearing camera, the cube differs by up to "
+        ASSERT_GT(covered, 10000) << broken_stage() << shading << ": the cube covers only " << covered
+                                  << " pixels, expected more than 10000";
+        EXPECT_EQ(e.coverage_mismatch, 0) << broken_stage() << shading << ": drawn through the shearing camera and "
+                                          << "moved by hand, the cube covers different pixels ("
+                                          << e.coverage_mismatch << ")";
+        EXPECT_LE(e.max_abs, 1) << broken_stage() << shading << ": drawn through the shearing camera, the cube differs by up to "
                                 << e.max_abs << " (8-bit) from the cube moved into camera space by hand, in "
                                 << e.pct_diff << "% of the pixels: normals go to camera space by the inverse "
                                 << "transpose of the model-view 3x3, and are renormalised";
@@ -551,7 +636,8 @@ TEST(FullScene, TexturedHighlightIsNotTintedUnderFlatAndGouraud) {
         black.materials[0].texture = std::make_shared<const motor::Texture>(motor::Texture{1, 1, {glm::vec3(0.0f)}});
         const motor::Scene bare = motor::parse_scene(lit_cube_scene(camera, highlight_only, false, shading),
                                                      "bare.json", asset("scenes"));
-        ASSERT_EQ(black.shading, shading_named(shading));
+        ASSERT_EQ(black.shading, shading_named(shading))
+            << "the test's scene should say \"shading\": \"" << shading << "\"";
         const motor::Framebuffer a = draw(black, 0), b = draw(bare, 0);
         float brightest = 0.0f, worst = 0.0f;
         int worst_at = -1;
@@ -560,7 +646,7 @@ TEST(FullScene, TexturedHighlightIsNotTintedUnderFlatAndGouraud) {
             const float d = glm::length(a.color[i] - b.color[i]);
             if (d > worst) worst = d, worst_at = static_cast<int>(i);
         }
-        ASSERT_GT(brightest, 0.05f) << shading << ": the scene has no highlight to look at";
+        ASSERT_GT(brightest, 0.05f) << broken_stage() << shading << ": the scene has no highlight to look at";
         EXPECT_LT(worst, 1e-5f) << shading << ": pixel (" << worst_at % 400 << ", " << worst_at / 400
                                 << ") of the black-textured cube is " << a.color[worst_at].r << ", expected "
                                 << b.color[worst_at].r
@@ -602,5 +688,6 @@ TEST(FullScene, FlatShadingIsLitAtTheCentroid) {
                 << " = n·l at the centroid (0, -1/3, -3) towards the light (2, -1, -2); 0.316228 is n·l at the "
                    "first corner";
         }
-    EXPECT_GT(covered, 1000);
+    EXPECT_GT(covered, 1000)
+        << broken_stage() << "the triangle covers only " << covered << " pixels, expected more than 1000";
 }
