@@ -308,11 +308,21 @@ def is_bare(line):
             or any(first.match(line) for first, _ in GENERATED))
 
 
+def utf8_mended(text):
+    """`text` with the UTF-8 GoogleTest's JSON output escapes byte by byte mended: it writes
+    each byte of "·" as its own \\u00XX, which reads back as "Â·"; text that is not such a
+    byte sequence is returned as it is."""
+    try:
+        return text.encode("latin-1").decode("utf-8")
+    except (UnicodeEncodeError, UnicodeDecodeError):
+        return text
+
+
 def failures_of(result):
     """The failure texts of one test in GoogleTest's JSON output, or []."""
     try:
         test = json.loads(result.read_text())["testsuites"][0]["testsuite"][0]
-        return [f["failure"] for f in test.get("failures", [])]
+        return [utf8_mended(f["failure"]) for f in test.get("failures", [])]
     except (OSError, ValueError, KeyError, IndexError):
         return []
 
