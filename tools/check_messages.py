@@ -45,7 +45,7 @@ import sys
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 # Chapters whose suites still have bare assertions; they are reported, not failed.
-UNFINISHED = {"05", "06", "07", "08"}
+UNFINISHED: set[str] = set()
 
 ASSERTION = re.compile(r"\b(EXPECT_[A-Z0-9_]+|ASSERT_[A-Z0-9_]+|ADD_FAILURE|GTEST_FAIL|FAIL|AssertionFailure)\s*\(")
 NEEDS_NO_MESSAGE = {"EXPECT_NO_FATAL_FAILURE", "ASSERT_NO_FATAL_FAILURE"}
