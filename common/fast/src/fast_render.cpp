@@ -1556,13 +1556,30 @@ void raster_tile(const FastFrameData& F, const TileView& T, RowScratch& s, bool 
     }
 }
 
+/// Fills `n` 8-bit pixels with `c`: a grey (black included) as bytes (memset), any other
+/// colour from a 16-pixel pattern, block by block — not three byte stores a pixel.
+static_assert(sizeof(Rgb8) == 3, "fill_rgb() sets an 8-bit image as bytes");
+void fill_rgb(Rgb8* out, int n, Rgb8 c) {
+    if (n <= 0) return;
+    if (c.r == c.g && c.g == c.b) {
+        std::memset(static_cast<void*>(out), c.r, static_cast<std::size_t>(n) * sizeof(Rgb8));
+        return;
+    }
+    constexpr int block = 16;
+    std::array<Rgb8, block> pattern;
+    pattern.fill(c);
+    int i = 0;
+    for (; i + block <= n; i += block) std::memcpy(static_cast<void*>(out + i), pattern.data(), sizeof pattern);
+    for (; i < n; ++i) out[i] = c;
+}
+
 /// A tile no triangle reaches: the background written once, its depth "nothing drawn", and
 /// its rows marked as reaching no column (what reshade() and object_at() read of a kept frame).
 void resolve_empty_tile(const TileView& T, const FrameOutput& out) {
     for (int j = 0; j < T.h; ++j) {
         const std::size_t at = static_cast<std::size_t>(T.y0 + j) * static_cast<std::size_t>(out.width) +
                                static_cast<std::size_t>(T.x0);
-        if (out.rgb) std::fill(out.rgb + at, out.rgb + at + T.w, out.background8);
+        if (out.rgb) fill_rgb(out.rgb + at, T.w, out.background8);
         if (out.color) fill_background(out.color + at, T.w, out.background);
         if (out.depth) std::fill(out.depth + at, out.depth + at + T.w, -std::numeric_limits<float>::infinity());
         T.lo_of(j) = T.w, T.hi_of(j) = 0;

@@ -78,7 +78,8 @@ struct FastOptions {
     int tile_size = 0;              ///< the side of a square tile, in pixels; 0 = the measured best (64)
     /// Keep the frame's visibility buffer and weights (16 bytes a pixel) after it is drawn,
     /// for reshade() to shade from and for object_at() and triangle_at(). Off, the frame
-    /// keeps only its tiles' buffers, and reshade() draws the whole frame again.
+    /// keeps only its tiles' buffers, and reshade() draws the whole frame again (so a timed
+    /// reshade, the scene benchmark's reshade row, must draw its frame with this on).
     bool keep_visibility = false;
     /// The vector instructions of its loops (vector_path.hpp): best = the widest the CPU has,
     /// unless MOTOR_VECTOR_PATH says otherwise. Every path draws the same image.
