@@ -25,7 +25,7 @@
 // go to stderr, on one updating line when it is a terminal; the table to stdout and to
 // OUT/results.csv, from which tools/plot_bench.py draws the plots (and finds the Pareto front).
 //
-// Options: --quick (fewer frames and configurations), --only TEXT (variants whose name
+// Options (`bench --help` lists them): --quick (fewer frames and configurations), --only TEXT (variants whose name
 // contains TEXT, e.g. `--only fast`), --scene TEXT (configurations whose label or size
 // contains TEXT, e.g. `--scene 69k`), --repeat N (time every variant N times, round robin,
 // and keep the median of the N medians: steadier when others use the CPU), --table (only
@@ -455,16 +455,29 @@ struct Target {
 }  // namespace
 
 int main(int argc, char** argv) {
-    return motor::run_program("bench", argc, argv, [](motor::Args& args) {
-        const std::string assets = args.text("assets", "");
-        const fs::path out = args.text("out", "out/bench");
-        const bool quick = args.flag("quick");
-        const std::string only = args.text("only", "");
-        const std::string scene_filter = args.text("scene", "");
-        const int repeat = args.integer("repeat", 1, 1, 100);
-        const bool table_only = args.flag("table");
-        const bool want_peer = args.on_off("peer", true);
-        args.finish();
+    return motor::run_program(
+        "bench",
+        "The scene benchmark: every variant's frame time and error against the reference renderer, "
+        "Mesa's llvmpipe beside Motor; a CSV row per variant (stdout and OUT/results.csv).",
+        argc, argv, [](motor::Options& options) {
+        const std::string& assets = options.assets();
+        const std::string& out_folder =
+            options.text("out", "DIR", "out/bench", "where results.csv (the plots are drawn from it) and peer_table.md go");
+        const bool& quick = options.flag("quick", "fewer frames and configurations");
+        const std::string& only =
+            options.text("only", "TEXT", "", "only the variants whose name contains TEXT (e.g. fast, llvmpipe)");
+        options.describe_default("only", "every variant");
+        const std::string& scene_filter = options.text(
+            "scene", "TEXT", "", "only the configurations whose label or size contains TEXT (e.g. 69k, 1920x1080)");
+        options.describe_default("scene", "every configuration");
+        const int& repeat = options.integer("repeat", 1, 1, 100,
+                                            "time every variant N times, round robin, and keep the median of the medians");
+        const bool& table_only = options.flag(
+            "table", "only the peer table's rows: the fast renderer and llvmpipe with culling, 1 and 2 threads, "
+                     "the three bunnies at 400x400, 1920x1080 and 3840x2160");
+        const bool& want_peer = options.on_off("peer", true, "time Mesa's llvmpipe (gl-reference) beside Motor");
+        options.parse();
+        const fs::path out = out_folder;
 
         const fs::path bench = motor::find_asset("scenes/bench.json", assets);
         const fs::path report = motor::find_asset("scenes/report.json", assets);

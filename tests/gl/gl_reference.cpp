@@ -415,20 +415,29 @@ const char* gl_string(GLenum name) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    return motor::run_program("gl-reference", argc, argv, [](motor::Args& args) {
-        const std::string assets = args.text("assets", "");
-        const std::string mesh_name = args.text("mesh", "meshes/bunny.obj");
-        const auto [width, height] = args.size("size", {400, 400});
-        const std::string out = args.text("out", "out/gl-reference/gl_reference.png");
-        const int frames = args.integer("frames", 0, 0, 100000);
-        const int min_ms = args.integer("min-ms", 0, 0, 600000);
-        const int threads = args.integer("threads", 0, 0, 64);
-        const bool cull = args.on_off("cull", false);
-        const FillRule rule = args.choice("fill-rule", "top-left", {"top-left", "bottom-left"}) ==
-                                      "top-left"
-                                  ? FillRule::top_left
-                                  : FillRule::bottom_left;
-        args.finish();
+    return motor::run_program(
+        "gl-reference",
+        "The benchmark scene drawn by Mesa's llvmpipe through EGL (surfaceless): the OpenGL image "
+        "Motor's renderers are held against, and the peer the scene benchmark times.",
+        argc, argv, [](motor::Options& options) {
+        const std::string& assets = options.assets();
+        const std::string& mesh_name =
+            options.text("mesh", "FILE", "meshes/bunny.obj", "the OBJ to draw, found like every asset");
+        const auto& [width, height] = options.size("size", {400, 400}, "the image's size");
+        const std::string& out =
+            options.text("out", "FILE.png", "out/gl-reference/gl_reference.png", "the picture, row 0 at the top");
+        const int& frames = options.integer("frames", 0, 0, 100000,
+                                            "after the picture, time N frames (clear, draw, glFinish) after 3 warm-up "
+                                            "frames and print frames=N median_ms=...");
+        const int& min_ms = options.integer("min-ms", 0, 0, 600000,
+                                            "with --frames: keep timing frames until N milliseconds have passed");
+        const int& threads =
+            options.integer("threads", 0, 0, 64, "llvmpipe's threads (LP_NUM_THREADS); 0 leaves it unset: one a core");
+        const bool& cull = options.on_off("cull", false, "drop back faces (GL_CULL_FACE), as Motor's fast renderer does");
+        const std::string& rule_name = options.choice("fill-rule", "top-left", {"top-left", "bottom-left"},
+                                                      "who owns a pixel centre on an edge shared by two triangles");
+        options.parse();
+        const FillRule rule = rule_name == "top-left" ? FillRule::top_left : FillRule::bottom_left;
 
         // llvmpipe reads these when the context is made. The software rasterizer is forced
         // (unless the caller chose otherwise) so a machine with a GPU still draws the reference.
