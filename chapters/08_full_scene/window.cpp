@@ -124,7 +124,7 @@ struct Pending {
     bool show = false;       ///< present the texture again
     bool resized = false;    ///< the window's size changed
     bool quit = false;       ///< Q, Esc, or the window closed
-    bool screenshot = false; ///< P: write the frame once it is drawn
+    bool screenshot = false;  ///< P: write the frame once it is drawn
     /// Raises the work to at least `w`.
     void need(Work w) {
         if (w > work) work = w;
@@ -340,7 +340,7 @@ private:
     TexturePtr texture_;
     motor::Framebuffer frame_;
     FrameRenderer drawer_;  ///< the fast renderer where there is one: it keeps the last frame for reshade()
-    motor::Image shown_;  ///< what the texture holds: the frame with its overlay, for P  ///< the fast renderer where there is one: it keeps the last frame for reshade()
+    motor::Image shown_;  ///< what the texture holds: the frame with its overlay, for P
     int frames_ = 0;
     std::string frame_line_;  ///< the last frame's time, for the overlay
     std::string keys_;    ///< the controls pressed so far, as `--keys` would spell them

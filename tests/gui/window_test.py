@@ -139,6 +139,45 @@ def check_screenshot(n, saved, shown, expected, folder):
     return problems
 
 
+def screenshot_with_overlay(x, program, work, assets):
+    """P with the overlay on: the file is the frame on the screen, text and all (not the
+    frame under it). The window's screenshot is taken before P: after it the overlay says
+    where the file went, so the screen changes."""
+    folder = os.path.join(work, "shots-overlay")
+    args = ["--keys", "(60,-20)+", "--out", folder] + (["--assets", assets] if assets else [])
+    os.makedirs(os.path.join(work, "overlay"))
+    win = wd.Window(x, program, args, workdir=os.path.join(work, "overlay"))
+    try:
+        win.wait_shown()
+        last = [None]
+
+        def steady():
+            shot = win.screenshot_ppm()
+            same, last[0] = shot == last[0], shot
+            return same
+        wd.poll("two screenshots in a row to agree", steady, 5.0)
+        win.key("p")
+        number, path = wd.poll("the screenshot line", win.screenshots_saved, 10.0)[0]
+        image = wd.read_png(path)
+        differing, largest = wd.difference(image, last[0])
+        plain = wd.read_png(os.path.join(work, "offline_00.png"))  # no orbit, no overlay: must differ
+        print("overlay on: %s, %d pixels differ from the window's screenshot" % (os.path.basename(path), differing))
+        problems = []
+        if number != 1 or path != os.path.join(folder, "screenshot_001.png"):
+            problems.append("overlay on: screenshot %d written to %s, expected 1 in %s" % (number, path, folder))
+        if differing:
+            problems.append("overlay on: %s differs from the window's screenshot in %d pixels (largest by %d)"
+                            % (path, differing, largest))
+        if wd.difference(image, plain)[0] == 0:
+            problems.append("overlay on: %s shows neither the orbit nor the overlay" % path)
+        status = win.close("q")
+        if status != 0:
+            problems.append("overlay on: Q: chapter-08 did not exit cleanly (status %s)" % status)
+        return problems
+    finally:
+        win.kill()
+
+
 def run(program, work, assets):
     wd.require_tools()
     started = time.monotonic()
@@ -214,6 +253,7 @@ def run(program, work, assets):
             for f in expected_images:
                 f.cancel()
             pool.shutdown(wait=True)
+        failures += screenshot_with_overlay(x, program, work, assets)
     print("%d steps in %.1f s; screenshots in %s" % (len(plan()), time.monotonic() - started, work))
     for f in failures:
         print("FAILED: " + f)
