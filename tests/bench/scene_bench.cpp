@@ -25,12 +25,13 @@
 // go to stderr, on one updating line when it is a terminal; the table to stdout and to
 // OUT/results.csv, from which tools/plot_bench.py draws the plots (and finds the Pareto front).
 //
-// Options (`bench --help` lists them): --quick (fewer frames and configurations), --only TEXT (variants whose name
-// contains TEXT, e.g. `--only fast`), --scene TEXT (configurations whose label or size
-// contains TEXT, e.g. `--scene 69k`), --repeat N (time every variant N times, round robin,
-// and keep the median of the N medians: steadier when others use the CPU), --table (only
-// what the peer table needs: the fast renderer on 1 and 2 threads and llvmpipe with culling,
-// on the three bunnies at 400x400, 1920x1080 and 3840x2160), --peer on|off (llvmpipe's rows).
+// Options (`bench --help` lists them): --quick (fewer frames and configurations), --only
+// TEXT (variants whose name contains TEXT, e.g. `--only fast`), --scene TEXT
+// (configurations whose label or size contains TEXT, e.g. `--scene 69k`), --repeat N (time
+// every variant N times, round robin, and keep the median of the N medians: steadier when
+// others use the CPU), --table (only what the peer table needs: the fast renderer on 1 and
+// 2 threads and llvmpipe with culling, on the three bunnies at 400x400, 1920x1080 and
+// 3840x2160), --peer on|off (llvmpipe's rows).
 
 #include <unistd.h>
 
