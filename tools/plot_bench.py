@@ -322,8 +322,11 @@ def legend(svg, x, y, entries, columns, width):
 
 def plot_pareto(out, table):
     panels = pareto_configurations(table)
-    if not panels:
-        raise SystemExit(f"plot: {out}/results.csv has no configuration measured under every variant")
+    if not panels:  # a run with --table or --only: no front to draw, and no stale plot left
+        path = os.path.join(out, "runtime_vs_error.svg")
+        if os.path.exists(path):
+            os.remove(path)
+        return None
     svg = Svg(860, 60 + 390 * len(panels))
     present = {kind_of(r["variant"], r["kind"]) for _, rows in panels for r in rows}
     kinds = [k for k in KINDS if k in present]
@@ -454,7 +457,9 @@ def main():
         raise SystemExit("usage: plot_bench.py DIR")
     out = sys.argv[1]
     table = read_table(out)
-    print(f"plot: wrote {plot_pareto(out, table)}")
+    pareto = plot_pareto(out, table)
+    print(f"plot: wrote {pareto}" if pareto else
+          f"plot: no runtime_vs_error.svg: {out}/results.csv has no configuration measured under every variant")
     print(f"plot: wrote {plot_scaling(out, table)}")
 
 
