@@ -227,7 +227,8 @@ class Window:
 
     def screenshots_saved(self):
         """The screenshot lines printed so far (P): (number, path)."""
-        return [(int(m[1]), m[2]) for m in (SHOT_LINE.match(line) for line in self._read(self.out_path).splitlines()) if m]
+        lines = self._read(self.out_path).splitlines()
+        return [(int(m[1]), m[2]) for m in map(SHOT_LINE.match, lines) if m]
 
     def resize(self, width, height):
         self.xdotool("windowsize", self.id, str(width), str(height))

@@ -209,7 +209,8 @@ int main(int argc, char** argv) {
     return motor::run_program("chapter-08", "Chapter 08: the full scene: a scene file, the report's keys, Figs. 8, 9 and 10.",
                               argc, argv, [](motor::Options& cli) {
         const std::string& assets = cli.assets();
-        const std::string& out = cli.text("out", "FILE.png|DIR", "out/chapter-08", "one image, or the folder");
+        const std::string& out = cli.text("out", "FILE.png|DIR", "out/chapter-08",
+                                          "one image, or the folder (and the window's P screenshots)");
         const Request defaults;
         const std::string& scene_name =
             cli.text("scene", "FILE", defaults.scene, "a scene file, in the assets folder or as a path");
@@ -221,7 +222,9 @@ int main(int argc, char** argv) {
                                                 "where the model is evaluated");
         const float& rotate_y = cli.number("rotate-y", "DEG", defaults.rotate_y, "turn about y before any key");
         const bool& blue = cli.on_off("blue", true, "the blue light");
-        const std::string& keys = cli.text("keys", "SEQ", "", "key presses in order: the report's 1 2 3 R B, Motor's M S T");
+        const std::string& keys = cli.text(
+            "keys", "SEQ", "",
+            "key presses in order: the report's 1 2 3 R B, Motor's M S T, the window's zoom + - and drags (dx,dy)");
         const std::pair<int, int>& size = cli.size("size", {400, 400}, "the image; the aspect follows");
         const std::string& mesh = cli.text("mesh", "FILE", "", "read every mesh of the scene from this OBJ instead");
         for (const char* from_the_scene : {"material", "shading", "blue", "size"})

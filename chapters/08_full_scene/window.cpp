@@ -107,7 +107,8 @@ char control_key(const SDL_Keysym& key) {
 /// the camera already looking, say).
 bool same(const motor::Controls& a, const motor::Controls& b) {
     return a.view.camera == b.view.camera && a.view.turn_y == b.view.turn_y && a.view.blue_on == b.view.blue_on &&
-           a.orbit == b.orbit && a.material == b.material && a.shading == b.shading && a.interpolation == b.interpolation;
+           a.orbit == b.orbit && a.material == b.material && a.shading == b.shading &&
+           a.interpolation == b.interpolation;
 }
 
 /// How much of the picture has to be made again, least first.

@@ -112,9 +112,11 @@ TEST(Controls, BadKeysAreNamedWithTheirPlaceInTheWholeSequence) {
     motor::Scene scene = report_scene();
     motor::Controls c = motor::initial_controls(scene);
     EXPECT_EQ(error_of(c, "MS2X", scene),
-              "key 4 of \"MS2X\": unknown key 'X' (the keys are 1, 2, 3, R, B, M, S, T, + and -, and (dx,dy) for a drag)");
+              "key 4 of \"MS2X\": unknown key 'X'"
+              " (the keys are 1, 2, 3, R, B, M, S, T, + and -, and (dx,dy) for a drag)");
     EXPECT_EQ(error_of(c, "Rq", scene),
-              "key 2 of \"Rq\": unknown key 'q' (the keys are 1, 2, 3, R, B, M, S, T, + and -, and (dx,dy) for a drag)");
+              "key 2 of \"Rq\": unknown key 'q'"
+              " (the keys are 1, 2, 3, R, B, M, S, T, + and -, and (dx,dy) for a drag)");
     scene.cameras.resize(1);
     EXPECT_EQ(error_of(c, "TR2", scene),
               scene.file + ": key 3 of \"TR2\": the scene has no camera 2 (it has 1)");
@@ -232,7 +234,8 @@ TEST(Orbit, EachNotchIsAQuarterOfAHalvingOfTheDistanceUntilTheClamps) {
         const glm::mat4 w = looking(scene, c);
         EXPECT_NEAR(glm::length(seen(w, c.centre)), d0 * std::exp2(-notches / 4.0f), 1e-5f * d0) << k << " notches";
         // Along the same line of sight: the centre stays at the same pixel, only nearer.
-        const glm::vec3 along = glm::normalize(seen(w, c.centre)), before = glm::normalize(seen(c.loaded_cameras[0], c.centre));
+        const glm::vec3 along = glm::normalize(seen(w, c.centre));
+        const glm::vec3 before = glm::normalize(seen(c.loaded_cameras[0], c.centre));
         for (int i = 0; i < 3; ++i) EXPECT_NEAR(along[i], before[i], 1e-5f);
     }
     EXPECT_NEAR(glm::length(seen(looking(scene, c), c.centre)), d0 / 8.0f, 1e-5f * d0);  // never the centre itself
@@ -289,5 +292,6 @@ TEST(Orbit, BadDragsAreNamedWithTheirPlace) {
     EXPECT_EQ(error_of(c, "(1,2000000)", scene), "key 1 of \"(1,2000000)\"" + rule + "\"(1,2000000)\"");
     EXPECT_EQ(error_of(c, "(1,2,3)", scene), "key 1 of \"(1,2,3)\"" + rule + "\"(1,2,3)\"");
     EXPECT_EQ(error_of(c, "(1,2))", scene),
-              "key 6 of \"(1,2))\": unknown key ')' (the keys are 1, 2, 3, R, B, M, S, T, + and -, and (dx,dy) for a drag)");
+              "key 6 of \"(1,2))\": unknown key ')'"
+              " (the keys are 1, 2, 3, R, B, M, S, T, + and -, and (dx,dy) for a drag)");
 }
