@@ -81,7 +81,7 @@ TEST(ClassicMistakes, CrossProductOperandsSwapped) {
         << "corners (1,1,2), (3,1,2), (1,2,2) run counter-clockwise seen from +z: (p1 - p0) x (p2 - p0) is +z; "
            "-z means the operands are swapped";
     // The same corners in the other order run clockwise seen from +z: the normal is -z.
-    EXPECT_TRUE(unit_along(motor::face_normal({p[0], p[2], p[1]}), {0, 0, -1})) << "corners 0, 2, 1";
+    EXPECT_TRUE(unit_along(motor::face_normal({p[0], p[2], p[1]}), {0, 0, -1})) << "the same corners in the order 0, 2, 1 run clockwise seen from +z: the normal is -z";
 }
 
 // Area weighting sums the un-normalised cross products. Normalising each face normal first

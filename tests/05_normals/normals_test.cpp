@@ -534,7 +534,7 @@ TEST(Program, WritesItsFiles) {
         << run.err;
     for (const char* name : {"bunny_flat_lit.png", "bunny_normals.png", "cube_area_vs_angle.png",
                              "bunny_area_vs_angle.png", "cube_area_vs_angle.csv"}) {
-        EXPECT_TRUE(fs::exists(dir / name)) << name;
+        EXPECT_TRUE(fs::exists(dir / name)) << "the program did not write " << name;
         EXPECT_NE(run.out.find(name), std::string::npos) << "the program should say it wrote " << name;
     }
     const Image flat = read_image(dir / "bunny_flat_lit.png");
@@ -572,7 +572,7 @@ TEST(Program, WritesItsFiles) {
     }
     EXPECT_GT(facing, seen * 9 / 10) << "only " << facing << " of " << seen << " covered pixels of "
                                      << "bunny_normals.png face the camera (z > 0), expected more than 90%";
-    EXPECT_NE(run.out.find("ms"), std::string::npos) << "stage times";
+    EXPECT_NE(run.out.find("ms"), std::string::npos) << "the program should print each stage's time in ms";
 }
 
 TEST(Program, FlatLitBunnyMatchesItsGolden) {
@@ -594,10 +594,12 @@ TEST(Program, RefusesBadOptions) {
     EXPECT_EQ(bad.exit_code, 1) << "--weighting volume is not a weighting (area or angle): the program should "
                                    "stop with exit code 1, seen "
                                 << bad.exit_code;
-    EXPECT_NE(bad.err.find("chapter-05: error:"), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find("chapter-05: error:"), std::string::npos)
+        << "--weighting volume: the error should start \"chapter-05: error:\"; it said: " << bad.err;
     const test::ProgramRun missing = test::run_chapter("--mesh no/such/file.obj --out /tmp/unused-ch05");
     EXPECT_EQ(missing.exit_code, 1) << "--mesh no/such/file.obj does not exist: the program should stop with exit "
                                        "code 1, seen "
                                     << missing.exit_code;
-    EXPECT_NE(missing.err.find("chapter-05: error:"), std::string::npos) << missing.err;
+    EXPECT_NE(missing.err.find("chapter-05: error:"), std::string::npos)
+        << "--mesh no/such/file.obj: the error should start \"chapter-05: error:\"; it said: " << missing.err;
 }

@@ -401,7 +401,7 @@ TEST(Program, WritesItsPictures) {
     }
     EXPECT_TRUE(bluer) << "bunny_phong_material2_blue_off.png is nowhere less blue than bunny_phong_material2.png: "
                           "is the blue light switched off there?";
-    EXPECT_NE(run.out.find(" ms"), std::string::npos) << "stage times";
+    EXPECT_NE(run.out.find(" ms"), std::string::npos) << "the program should print each stage's time in ms";
 }
 
 TEST(Program, RefusesBadOptions) {
@@ -411,7 +411,8 @@ TEST(Program, RefusesBadOptions) {
         const test::ProgramRun run = test::run_chapter(std::string(bad) + " --out /tmp/unused-ch06");
         EXPECT_EQ(run.exit_code, 1) << bad << " is a bad option: the program should stop with exit code 1, seen "
                                     << run.exit_code;
-        EXPECT_NE(run.err.find("chapter-06: error:"), std::string::npos) << bad << ": " << run.err;
+        EXPECT_NE(run.err.find("chapter-06: error:"), std::string::npos)
+            << bad << ": the error should start \"chapter-06: error:\"; it said: " << run.err;
     }
 }
 

@@ -60,7 +60,7 @@ std::string load_error(const fs::path& path) {
     try {
         motor::load_texture(path);
     } catch (const motor::Error& e) {
-        EXPECT_EQ(e.file(), path.string()) << "the error names the file";
+        EXPECT_EQ(e.file(), path.string()) << "the error's file() should be " << path << ", seen " << e.file();
         return e.what();
     } catch (const std::exception& e) {
         ADD_FAILURE() << "threw something other than motor::Error: " << e.what();

@@ -86,7 +86,8 @@ TEST(SceneFile, ReportSceneHoldsTheReportsNumbers) {
     ASSERT_EQ(scene.cameras.size(), 3u)
         << "report.json: the report has three cameras, seen " << scene.cameras.size();
     for (int k = 1; k <= 3; ++k) {
-        EXPECT_EQ(scene.cameras[k - 1].world_to_camera, motor::report_camera(k)) << "camera " << k;
+        EXPECT_EQ(scene.cameras[k - 1].world_to_camera, motor::report_camera(k))
+            << "report.json: camera " << k << " should be report_camera(" << k << ") exactly (chapter 02)";
         const motor::Projection& p = scene.cameras[k - 1].projection;
         EXPECT_EQ(p.kind, motor::ProjectionKind::perspective)
             << "report.json: camera " << k << " has a perspective projection";
@@ -128,9 +129,13 @@ TEST(SceneFile, ReportSceneHoldsTheReportsNumbers) {
         const motor::Projection& p = scene.cameras[i].projection;
         // Through perspective_fov(), at run time like the scene's: a constant the compiler folds
         // may round tan() differently in the last bit.
-        EXPECT_EQ(p.focal, motor::perspective_fov(r.fovy_degrees, 1.0f, r.near, r.far).focal) << "camera " << i + 1;
-        EXPECT_EQ(p.near, r.near) << "camera " << i + 1;
-        EXPECT_EQ(p.far, r.far) << "camera " << i + 1;
+        EXPECT_EQ(p.focal, motor::perspective_fov(r.fovy_degrees, 1.0f, r.near, r.far).focal)
+            << "report.json: camera " << i + 1 << "'s focal length should be perspective_fov(" << r.fovy_degrees
+            << "°)'s, seen " << p.focal;
+        EXPECT_EQ(p.near, r.near) << "report.json: camera " << i + 1 << "'s near plane should be " << r.near
+                                  << ", seen " << p.near;
+        EXPECT_EQ(p.far, r.far) << "report.json: camera " << i + 1 << "'s far plane should be " << r.far << ", seen "
+                                << p.far;
     }
     ASSERT_EQ(scene.materials.size(), r.materials.size())
         << "report.json: report_scene() has " << r.materials.size() << " materials";
@@ -156,8 +161,12 @@ TEST(SceneFile, ReportSceneHoldsTheReportsNumbers) {
         const motor::ReportCamera& c = r.cameras[static_cast<std::size_t>(k - 1)];
         for (int row = 0; row < 3; ++row) {
             for (int col = 0; col < 3; ++col)
-                EXPECT_EQ(scene.cameras[k - 1].world_to_camera[col][row], c.rows[row][col]) << "camera " << k;
-            EXPECT_EQ(scene.cameras[k - 1].world_to_camera[3][row], c.translation[row]) << "camera " << k;
+                EXPECT_EQ(scene.cameras[k - 1].world_to_camera[col][row], c.rows[row][col])
+                    << "report.json: camera " << k << ", row " << row << " column " << col << " should be the printed "
+                    << c.rows[row][col] << " (GLM stores m[column][row])";
+            EXPECT_EQ(scene.cameras[k - 1].world_to_camera[3][row], c.translation[row])
+                << "report.json: camera " << k << "'s translation, row " << row << ", should be the printed "
+                << c.translation[row];
         }
     }
     EXPECT_EQ(glm::vec3(scene.cameras[1].world_to_camera[3]), r.camera2_translation)
@@ -590,7 +599,7 @@ TEST(SceneFile, FileErrorsPassThrough) {
     const auto dir = motor::test::output_dir();
     try {
         motor::load_scene(dir / "none.json");
-        ADD_FAILURE() << "no error";
+        ADD_FAILURE() << "load_scene() of a file that does not exist should throw motor::Error; it did not";
     } catch (const motor::Error& e) {
         EXPECT_EQ(std::string(e.what()), (dir / "none.json").string() + ": scene file not found")
             << "a scene file that does not exist";
@@ -614,7 +623,7 @@ TEST(SceneFile, FileErrorsPassThrough) {
         << "a bad mesh file named by the scene: the OBJ reader's message after the scene key that names the file";
     try {
         motor::load_scene(asset("scenes/report.json"), {"", bad_obj.string()});
-        ADD_FAILURE() << "no error";
+        ADD_FAILURE() << "--mesh with a bad mesh file: load_scene() should throw motor::Error; it did not";
     } catch (const motor::Error& e) {
         EXPECT_EQ(std::string(e.what()), asset("scenes/report.json").string() + ": meshes[0].path: " + obj_message)
             << "--mesh with a bad mesh file: the OBJ reader's message after the scene key";
