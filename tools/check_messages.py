@@ -234,7 +234,7 @@ def main():
         failed |= bool(bare) and not allowed
     if failed:
         print("check_messages: give each assertion above a message in the course's words: what was "
-              "expected, what was seen, with the numbers (docs/grading.md, \"for test authors\")")
+              "expected, what was seen, with the numbers (docs/grading.md, \"Writing a graded test\")")
     return 1 if failed else 0
 
 

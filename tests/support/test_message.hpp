@@ -4,7 +4,7 @@
 /// differ, and "this test needs X, which is broken: see test Y".
 ///
 /// Every graded assertion streams a message in the course's words (tools/check_messages.py
-/// checks it; docs/grading.md, "for test authors"): what was expected, what was seen, in the
+/// checks it; docs/grading.md, "Writing a graded test"): what was expected, what was seen, in the
 /// chapter's units, and where it helps the likely mistake. These helpers build the parts that
 /// recur; the sentence around them is the test's own:
 ///

@@ -37,6 +37,8 @@ if(MOTOR_PYTHON3)
   # no build, under a second; the chapters not yet done are listed in it, not failed).
   add_test(NAME tools.assertion_messages COMMAND ${MOTOR_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/check_messages.py)
   set_tests_properties(tools.assertion_messages PROPERTIES LABELS tools TIMEOUT 60)
+  add_test(NAME tools.check_messages COMMAND ${MOTOR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_check_messages.py)
+  set_tests_properties(tools.check_messages PROPERTIES LABELS tools TIMEOUT 60)
   # Each chapter README's option table lists what the program's --help lists, with the
   # same defaults (runs each chapter program's --help; well under a second).
   set(chapter_programs "")
