@@ -14,6 +14,13 @@ endif()
 option(MOTOR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MOTOR_FUZZ "Also build the libFuzzer targets of tests/fuzz (clang++ only; make fuzz)" OFF)
 
+# Through ccache when it is installed (make setup installs it): every preset's folder, and the
+# scratch copies that grading, the mutants and the autograder build, compile from one cache.
+find_program(MOTOR_CCACHE ccache)
+if(MOTOR_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${MOTOR_CCACHE} CACHE STRING "The compiler launcher (ccache where found)")
+endif()
+
 # Every dependency is a Debian 12 package; `make setup` installs them.
 find_package(glm CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)   # no version: Debian's says "2rc10"

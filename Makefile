@@ -1,12 +1,28 @@
 # Motor's front door. Every target first runs `setup`, which installs missing Debian
 # packages and is a quick no-op when everything is there.
 
+# Build types live in CMakePresets.json (release, asan, fuzz, coverage), each with its folder.
+# BUILD=dir (and ASAN_BUILD, FUZZ_BUILD) configures the same preset into another folder; cmake
+# --build --preset knows only the preset's own folder, so another one is named instead.
 BUILD      ?= build
 ASAN_BUILD ?= build-asan
 FUZZ_BUILD ?= build-fuzz
+COVERAGE_BUILD ?= build-coverage
+on_preset   = $(if $(filter $(2),$(3)),--preset $(1),$(3))
+RELEASE_ON  = $(call on_preset,release,build,$(BUILD))
+ASAN_ON     = $(call on_preset,asan,build-asan,$(ASAN_BUILD))
+FUZZ_ON     = $(call on_preset,fuzz,build-fuzz,$(FUZZ_BUILD))
+COVERAGE_ON = $(call on_preset,coverage,build-coverage,$(COVERAGE_BUILD))
+# ctest --preset reads the preset's own folder whatever --test-dir says, so in another folder
+# ctest is given the folder and the preset's filter again.
+RELEASE_TESTS = $(if $(filter build,$(BUILD)),--preset release,--test-dir $(BUILD) --output-on-failure -LE autograder)
+ASAN_TESTS    = $(if $(filter build-asan,$(ASAN_BUILD)),--preset asan,--test-dir $(ASAN_BUILD) --output-on-failure -LE "slow|gl|autograder")
+COVERAGE_TESTS = $(if $(filter build-coverage,$(COVERAGE_BUILD)),--preset coverage,--test-dir $(COVERAGE_BUILD) --output-on-failure -L graded)
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := fuzz_obj fuzz_scene fuzz_texture
 JOBS       ?= $(shell nproc)
+# CMake's own make, run from here, would name every folder it enters and leaves.
+MAKEFLAGS  += --no-print-directory
 ARGS       ?=
 CHAPTER    ?=
 MATHJAX_DIR := /usr/share/javascript/mathjax
@@ -14,7 +30,7 @@ MATHJAX_DIR := /usr/share/javascript/mathjax
 CHAPTERS := $(sort $(patsubst chapters/%/,%,$(wildcard chapters/[0-9][0-9]_*/)))
 CHAPTER_TARGETS := $(foreach c,$(CHAPTERS),chapter-$(firstword $(subst _, ,$(c))))
 
-.PHONY: setup configure run view test test-asan grade starter starter-check mutants mistakes report report-results bench micro-bench fuzz memcheck assets-large clean $(CHAPTER_TARGETS) help
+.PHONY: setup configure run view test test-asan grade autograder starter starter-check mutants mistakes report report-results bench micro-bench fuzz coverage memcheck assets-large clean $(CHAPTER_TARGETS) help
 
 help:
 	@echo "make run          render the report's full scene (chapter 08) from the committed assets"
@@ -25,6 +41,7 @@ help:
 	@echo "make report       the HTML report (Doxygen) in $(BUILD)/report/html: chapters, figures, recorded results, reference"
 	@echo "make report-results  run the benchmark again, record it in docs/results/, then make report"
 	@echo "make grade        run the graded suites, print points per chapter, write $(BUILD)/grade/results.json (CHAPTER=04: one; SUBMISSION=dir: a student's tree)"
+	@echo "make autograder   CHAPTER=04: a Gradescope autograder of that chapter, $(BUILD)/autograder/chapter-04.zip (docs/grading.md)"
 	@echo "make starter      CHAPTER=04 DEST=dir (or FROM=04): a copy with the solutions replaced by stubs"
 	@echo "make mistakes     the pictures of the classic mistakes, out/chapter-NN/mistake_*.png"
 	@echo "make mutants      make each classic mistake of tests/mutants/ in a scratch copy; every one must fail its suite (CHAPTER=04: one)"
@@ -32,6 +49,7 @@ help:
 	@echo "make bench        run time against error: one CSV row per variant, and the plot (out/bench/)"
 	@echo "make micro-bench  Google Benchmark of each pipeline stage on the bunny (Release)"
 	@echo "make fuzz         libFuzzer on the OBJ, scene and PNG readers, FUZZ_SECONDS=60 each (clang, build-fuzz/)"
+	@echo "make coverage     line coverage of common/course by the graded suites (gcov, build-coverage/)"
 	@echo "make memcheck     valgrind's memcheck over the PNG corpus through the texture loader and a render"
 	@echo "make assets-large the 69k and 1.1M-triangle bunnies in assets/large/ (downloads glmark2-data)"
 	@echo "make setup        install missing Debian packages"
@@ -41,11 +59,10 @@ setup:
 	@tools/setup.sh
 
 configure: setup
-	@test -f $(BUILD)/CMakeCache.txt || cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@test -f $(BUILD)/CMakeCache.txt || cmake --preset release -B $(BUILD) >/dev/null
 
 $(CHAPTER_TARGETS): chapter-%: configure
-	@cmake --build $(BUILD) -j$(JOBS) --target chapter-$* | grep -v "^\[\|^Consolidate\|^gmake" || true
-	@test -x $(BUILD)/bin/chapter-$* || { echo "build of chapter-$* failed"; cmake --build $(BUILD) --target chapter-$*; exit 1; }
+	@cmake --build $(RELEASE_ON) -j$(JOBS) --target chapter-$*
 	$(BUILD)/bin/chapter-$* $(ARGS)
 
 run: chapter-08
@@ -53,22 +70,22 @@ run: chapter-08
 # The window (chapter 08 --window). Configured again first: a build folder made before
 # libsdl2-dev was installed would otherwise keep its stub that says "built without SDL2".
 view: setup
-	@cmake -S . -B $(BUILD) >/dev/null  # Release unless the folder says otherwise (CMakeLists.txt)
-	@cmake --build $(BUILD) -j$(JOBS) --target chapter-08 | grep -v "^\[\|^Consolidate\|^gmake" || true
+	@cmake --preset release -B $(BUILD) >/dev/null
+	@cmake --build $(RELEASE_ON) -j$(JOBS) --target chapter-08
 	$(BUILD)/bin/chapter-08 --window $(ARGS)
 
+# Every suite but the autograder's end-to-end test (minutes): ctest --preset autograder runs it.
 test: configure
-	cmake --build $(BUILD) -j$(JOBS)
-	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) $(CTEST_ARGS)
+	cmake --build $(RELEASE_ON) -j$(JOBS)
+	ctest $(RELEASE_TESTS) -j$(JOBS) $(CTEST_ARGS)
 
+# The asan preset: Debug at -O1 -g1 with MOTOR_SANITIZE; its test preset leaves out label gl
+# (Mesa's llvmpipe, whose own allocations LeakSanitizer reports) and sets the options below.
 test-asan: setup
-	@# -O1 -g1: the sanitizers want frames and lines, not a full optimised build (it halves compile time).
-	@test -f $(ASAN_BUILD)/CMakeCache.txt || cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug \
-	  -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DMOTOR_SANITIZE=ON >/dev/null
-	cmake --build $(ASAN_BUILD) -j$(JOBS)
-	@# Not label gl: it runs Mesa's llvmpipe, whose own allocations LeakSanitizer reports.
+	@test -f $(ASAN_BUILD)/CMakeCache.txt || cmake --preset asan -B $(ASAN_BUILD) >/dev/null
+	cmake --build $(ASAN_ON) -j$(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS) -LE "slow|gl" $(CTEST_ARGS)
+	  ctest $(ASAN_TESTS) -j$(JOBS) $(CTEST_ARGS)
 
 # The graded suites (docs/grading.md). tools/grade.py builds each chapter's suite on its own
 # (one that does not compile scores 0, the others still count) and grades this tree as it is.
@@ -77,6 +94,12 @@ test-asan: setup
 grade: configure
 	@python3 tools/grade.py --build $(BUILD) --jobs $(JOBS) $(if $(CHAPTER),--chapter $(CHAPTER)) \
 	  $(if $(SUBMISSION),--submission $(SUBMISSION)) $(if $(KEEP),--keep)
+
+# A Gradescope autograder of one chapter (tools/autograder/, docs/grading.md): this
+# tree is the reference it holds, so a starter copy cannot make one.
+autograder: setup
+	@test -n "$(CHAPTER)" || { echo "usage: make autograder CHAPTER=04"; exit 1; }
+	@python3 tools/autograder/make_zip.py --chapter $(CHAPTER) --out $(BUILD)/autograder/chapter-$(CHAPTER).zip
 
 # The pictures of the classic mistakes, into out/chapter-NN/mistake_*.png (the chapters' pages):
 # each mutant of tests/mutants/ that has a picture is made in make mutants' scratch tree, and
@@ -113,7 +136,7 @@ REPORT_DIR = $(BUILD)/report
 report: configure
 	@test -d common/fast || { echo "make report: this is a starter copy: the report shows the fast and the reference renderer, which it leaves out; read each chapter's text in chapters/NN_name/README.md"; exit 1; }
 	@tools/setup.sh --all
-	cmake --build $(BUILD) -j$(JOBS) --target $(CHAPTER_TARGETS)
+	cmake --build $(RELEASE_ON) -j$(JOBS) --target $(CHAPTER_TARGETS)
 	@for c in $(CHAPTER_TARGETS); do echo "report: running $$c"; $(BUILD)/bin/$$c >/dev/null || exit 1; done
 	@echo "report: the classic mistakes"; $(MAKE) --no-print-directory mistakes BUILD=$(BUILD)
 	@echo "report: Fig. 7, the window"; python3 tools/fig7_window.py --program $(BUILD)/bin/chapter-08 \
@@ -131,7 +154,7 @@ report: configure
 
 report-results: configure
 	@tools/setup.sh --all
-	@cmake --build $(BUILD) -j$(JOBS) --target bench | grep -E "error|warning" || true
+	@cmake --build $(RELEASE_ON) -j$(JOBS) --target bench
 	$(BUILD)/bin/bench $(ARGS)
 	@tools/plot_bench.sh out/bench
 	@tools/record_results.sh out/bench docs/results "build/bin/bench $(ARGS)"
@@ -139,13 +162,13 @@ report-results: configure
 
 bench: configure
 	@tools/setup.sh --all
-	@cmake --build $(BUILD) -j$(JOBS) --target bench | grep -E "error|warning" || true
+	@cmake --build $(RELEASE_ON) -j$(JOBS) --target bench
 	$(BUILD)/bin/bench $(ARGS)
 	@tools/plot_bench.sh out/bench
 
 micro-bench: configure
-	@cmake --build $(BUILD) -j$(JOBS) --target micro-bench | grep -E "error|warning" || true
-	@test -x $(BUILD)/bin/micro-bench || { echo "micro-bench needs libbenchmark-dev (make setup)"; exit 1; }
+	@cmake --build $(RELEASE_ON) -j$(JOBS) --target micro-bench || { echo "make micro-bench:" \
+	  "the build failed (above); without libbenchmark-dev there is no target micro-bench (make setup)"; exit 1; }
 	$(BUILD)/bin/micro-bench $(ARGS)
 
 # The fuzzers (tests/fuzz/README.md): clang with libFuzzer, ASan and UBSan, in a build folder
@@ -153,9 +176,8 @@ micro-bench: configure
 # stays in $(FUZZ_BUILD)/corpus/, and a crash leaves its input in $(FUZZ_BUILD)/artifacts/.
 fuzz:
 	@tools/setup.sh --all
-	@test -f $(FUZZ_BUILD)/CMakeCache.txt || cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++ \
-	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMOTOR_FUZZ=ON >/dev/null
-	cmake --build $(FUZZ_BUILD) -j$(JOBS) --target $(FUZZ_TARGETS)
+	@test -f $(FUZZ_BUILD)/CMakeCache.txt || cmake --preset fuzz -B $(FUZZ_BUILD) >/dev/null
+	cmake --build $(FUZZ_ON) -j$(JOBS) --target $(FUZZ_TARGETS)
 	@mkdir -p $(FUZZ_BUILD)/artifacts
 	@for t in $(FUZZ_TARGETS); do \
 	  mkdir -p $(FUZZ_BUILD)/corpus/$$t; \
@@ -169,17 +191,26 @@ fuzz:
 	done
 	@echo "fuzz: no crash, hang, leak or sanitizer report"
 
+# Line coverage of common/course by the graded suites: the coverage preset (-O0 --coverage, in
+# build-coverage/), its counts reset, the suites run, then gcov's lines (tools/coverage.py).
+coverage: setup
+	@test -f $(COVERAGE_BUILD)/CMakeCache.txt || cmake --preset coverage -B $(COVERAGE_BUILD) >/dev/null
+	cmake --build $(COVERAGE_ON) -j$(JOBS) --target $(patsubst chapter-%,test-%,$(CHAPTER_TARGETS))
+	@find $(COVERAGE_BUILD) -name "*.gcda" -delete
+	@ctest $(COVERAGE_TESTS) -j$(JOBS) $(CTEST_ARGS); rc=$$?; \
+	  python3 tools/coverage.py $(COVERAGE_BUILD) common/course && exit $$rc
+
 # valgrind's memcheck over the fuzz regressions, which decode every PNG of the seeds and the
 # regressions and render the cube with each (tests/fuzz/regression_test.cpp): a read of memory
 # no one wrote, such as stb_image's unfilled palette (issue 16), fails it.
 memcheck: configure
 	@command -v valgrind >/dev/null || { echo "make memcheck needs valgrind (apt-get install valgrind)"; exit 1; }
-	@cmake --build $(BUILD) -j$(JOBS) --target test-fuzz-regressions | grep -E "error|warning" || true
+	@cmake --build $(RELEASE_ON) -j$(JOBS) --target test-fuzz-regressions
 	valgrind --tool=memcheck --error-exitcode=1 --track-origins=yes --quiet $(BUILD)/bin/test-fuzz-regressions --gtest_brief=1
 
 assets-large: configure
-	cmake --build $(BUILD) -j$(JOBS) --target subdivide
+	cmake --build $(RELEASE_ON) -j$(JOBS) --target subdivide
 	tools/assets_large.sh $(BUILD)/bin/subdivide
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) out
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) $(COVERAGE_BUILD) out

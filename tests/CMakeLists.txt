@@ -27,6 +27,7 @@ if(TARGET motor_fast AND MOTOR_HAVE_REFERENCE)
   add_subdirectory(stress)
   add_subdirectory(fast)
   add_subdirectory(gui)  # chapter 08's window under Xvfb (label gui): its B key re-shades
+  add_subdirectory(autograder)  # make autograder's zip, end to end (label autograder): it holds the reference
 else()
   message(STATUS "the suites of the fast and the reference renderer skipped: this tree has neither (a starter copy)")
 endif()
