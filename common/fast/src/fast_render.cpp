@@ -1440,12 +1440,16 @@ void split_by_thread_time(double wall_ms, const std::vector<double>& raster, con
 
 // [fast_tiles]
 /// The side of a tile: FastOptions::tile_size, or the size measured best on this project's
-/// machine (docs/making_it_fast.md, section 5). A 64 × 64 tile's buffers (depth, visibility,
-/// weights, colour: 32 bytes a pixel, 128 KiB) stay in a core's L2 cache while the tile is
-/// scanned, shaded and written out, and a frame has enough tiles to keep every thread busy.
-int choose_tile_size(const FastOptions& fast) {
-    constexpr int measured_best = 64;
-    return fast.tile_size > 0 ? fast.tile_size : measured_best;
+/// machine (docs/making_it_fast.md, section 5): 128, whose buffers (depth, visibility,
+/// weights, colour: 32 bytes a pixel, 512 KiB) stay in the core's 1 MiB L2 cache while the
+/// tile is scanned, shaded and written out; 64 where 128 would leave fewer than eight tiles
+/// a thread, too few to keep every thread busy.
+int choose_tile_size(const FastOptions& fast, int width, int height, int threads) {
+    if (fast.tile_size > 0) return fast.tile_size;
+    constexpr int measured_best = 128, smaller = 64;
+    const long long tiles = static_cast<long long>((width + measured_best - 1) / measured_best) *
+                            ((height + measured_best - 1) / measured_best);
+    return tiles >= 8LL * threads ? measured_best : smaller;
 }
 // [fast_tiles]
 
@@ -1701,7 +1705,7 @@ RenderStats draw_fast(const FastScene& prepared, int camera, const RenderOptions
     F.bits = std::min(options.raster.subpixel_bits, max_subpixel_bits);
     F.perspective = options.raster.interpolation == Interpolation::perspective;
     F.threads = threads;
-    F.tile_size = choose_tile_size(fast);
+    F.tile_size = choose_tile_size(fast, width, height, threads);
     F.tiles_x = (width + F.tile_size - 1) / F.tile_size;
     F.tiles_y = (height + F.tile_size - 1) / F.tile_size;
     F.tiles = F.tiles_x * F.tiles_y;

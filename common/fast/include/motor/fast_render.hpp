@@ -75,7 +75,7 @@ struct FastOptions {
     bool cull_small = true;         ///< drop triangles whose bounding box holds no pixel centre
     bool visibility_buffer = true;  ///< shade each visible pixel once; false: every fragment that passes the depth test
     bool specialise = true;         ///< compile-time specialised, vectorised shading; false: phong_model() per pixel
-    int tile_size = 0;              ///< the side of a square tile, in pixels; 0 = the measured best (64)
+    int tile_size = 0;              ///< the side of a square tile, in pixels; 0 = the measured best (128, or 64 on small images)
     /// Keep the frame's visibility buffer and weights (16 bytes a pixel) after it is drawn,
     /// for reshade() to shade from and for object_at() and triangle_at(). Off, the frame
     /// keeps only its tiles' buffers, and reshade() draws the whole frame again (so a timed
