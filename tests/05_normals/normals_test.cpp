@@ -582,6 +582,11 @@ TEST(Program, FlatLitBunnyMatchesItsGolden) {
     ASSERT_EQ(run.exit_code, 0)
         << "the chapter program stopped with exit code " << run.exit_code << ", expected 0; it said: "
         << run.err;
+    // The picture is lit by face normals: face_normal() is checked first, so that a broken one
+    // is named as such rather than as a picture that differs.
+    ASSERT_EQ(face_normal({glm::vec3(0, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)}), glm::vec3(0, 0, 1))
+        << "this test needs face_normal(), which is broken: see FaceNormal.RightHandedUnitAndExact (the bunny "
+           "is lit by its face normals)";
     // Threshold: RMSE ≤ 1 (8-bit units) and ≤ 0.5% of pixels off by more than 1, which lets a
     // handful of edge pixels change with a legitimate rounding change, no more.
     test::expect_matches_golden(read_image(dir / "bunny_flat_lit.png"), "05_normals_bunny_flat_lit",

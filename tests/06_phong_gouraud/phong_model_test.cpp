@@ -58,14 +58,17 @@ void expect_near(const glm::vec3& actual, const glm::dvec3& expected, double tol
 /// (evaluated only when a check has failed; a term not written yet says so).
 std::string terms_seen(const Material& m, const glm::vec3& albedo, const glm::vec3& p, const glm::vec3& n,
                        const glm::vec3& ambient_light, const LightInCamera& light, SpecularModel model) {
+    const auto v = [](const glm::vec3& x) {
+        return "(" + short_number(x.x) + ", " + short_number(x.y) + ", " + short_number(x.z) + ")";
+    };
     try {
         const glm::vec3 o = view_direction(p), l = light_direction(light.position, p);
         const float n_dot_l = glm::dot(n, l);
         const float cosine = specular_cosine(model, n, l, o, n_dot_l);
-        return "\n  your terms: ambient " + rgb(ambient_term(m, albedo, ambient_light)) + ", o " + rgb(o) + ", l " +
-               rgb(l) + ", n·l " + std::to_string(n_dot_l) + ", diffuse " +
-               rgb(diffuse_term(m, albedo, light.radiance, n_dot_l)) + ", specular cosine " + std::to_string(cosine) +
-               ", specular " + rgb(specular_term(m, light.radiance, cosine));
+        return "\n  your terms: o " + v(o) + ", l " + v(l) + ", n·l " + short_number(n_dot_l) + ", ambient " +
+               v(ambient_term(m, albedo, ambient_light)) + ", diffuse " +
+               v(diffuse_term(m, albedo, light.radiance, n_dot_l)) + ", specular cosine " + short_number(cosine) +
+               ", specular " + v(specular_term(m, light.radiance, cosine));
     } catch (const std::exception& e) {
         return std::string("\n  (a term of the model is not ready: ") + e.what() + ")";
     }

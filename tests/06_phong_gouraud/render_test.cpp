@@ -350,6 +350,10 @@ TEST(Shading, CullingBackFacesLeavesTheClosedBunnyUnchanged) {
 
 TEST(Golden, TheFourBunnies) {
     test::points(4);
+    // The stages the pictures are made of, checked first: a broken model is named as such
+    // rather than as four pictures that differ.
+    const std::string stage = broken_stage();
+    ASSERT_TRUE(stage.empty()) << stage << "the four bunnies are drawn with it, so they cannot match their golden images";
     // Threshold: RMSE ≤ 1 (8-bit units) and ≤ 0.5% of the pixels off by more than 1.
     const Mesh bunny = report_bunny();
     const Lighting lighting = report_lighting();

@@ -531,6 +531,10 @@ TEST(FullScene, BenchPixelsMatchADoublePrecisionRayCast) {
 // Figs. 8, 9 and 10 as Motor renders them, held against the images looked at and kept.
 TEST(FullScene, FiguresMatchTheirGoldenImages) {
     motor::test::points(3);
+    // The stages the figures are made of, checked first: a broken model matrix is named as
+    // such rather than as three figures that differ.
+    const std::string stage = broken_stage();
+    ASSERT_TRUE(stage.empty()) << stage << "figs. 8, 9 and 10 are drawn with it, so they cannot match their golden images";
     motor::Scene cube = load("scenes/cube.json");
     motor::test::expect_matches_golden(draw(cube, 0).to_image(), "08_full_scene_fig8_cube");
     const motor::Scene bunny = load("scenes/report.json");
