@@ -89,6 +89,22 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
         }
     return d[a.size()][b.size()];
 }
+/// What a word that is no declared option (`word`) is told: an unknown option names the
+/// nearest of `names` when it is close enough to be a slip of the fingers.
+std::string stray_word_message(const std::string& word, const std::vector<std::string>& names) {
+    const std::string typed = word.substr(0, word.find('='));
+    const std::size_t letters = typed.find_first_not_of('-');
+    if (typed.empty() || typed[0] != '-' || letters == std::string::npos)
+        return "unexpected argument '" + word + "' (options look like --name value; --help lists them)";
+    const std::string name = typed.substr(letters);
+    std::string nearest = names.front();
+    for (const std::string& candidate : names)
+        if (edit_distance(name, candidate) < edit_distance(name, nearest)) nearest = candidate;
+    // At most a third of the letters wrong (one for a short name): "--frmaes", not "--fast".
+    const bool close = edit_distance(name, nearest) <= std::max<std::size_t>(1, nearest.size() / 3);
+    return "option " + typed + ": unknown option (" + (close ? "did you mean --" + nearest + "? " : "") +
+           "--help lists them)";
+}
 }  // namespace
 
 struct Options::Declared {
@@ -235,23 +251,9 @@ void Options::parse() {
         throw Error("", e.what());  // not expected: every check is below
     }
     if (const std::vector<std::string> extra = app_->remaining(); !extra.empty()) {
-        const std::string& word = extra.front();
-        if (word.rfind("-", 0) != 0 || word.substr(0, word.find('=')).find_first_not_of('-') == std::string::npos)
-            throw Error("", "unexpected argument '" + word + "' (options look like --name value; --help lists them)");
-        const std::string typed = word.substr(0, word.find('='));
-        const std::string name = typed.substr(typed.find_first_not_of('-'));
-        std::string nearest = "help";
-        std::size_t distance = edit_distance(name, nearest);
-        for (const Declared& d : declared_)
-            if (const std::size_t e = edit_distance(name, d.name); e < distance) {
-                nearest = d.name;
-                distance = e;
-            }
-        // Close enough to be a slip of the fingers: at most a third of the name's letters.
-        const bool close = distance <= std::max<std::size_t>(1, nearest.size() / 3);
-        throw Error("", "option " + typed + ": unknown option (" +
-                            (close ? "did you mean --" + nearest + "? " : std::string()) +
-                            "--help lists them)");
+        std::vector<std::string> names = {"help"};
+        for (const Declared& d : declared_) names.push_back(d.name);
+        throw Error("", stray_word_message(extra.front(), names));
     }
     for (const Declared& d : declared_) {
         if (d.option->count() == 0) continue;
@@ -268,70 +270,6 @@ bool Options::given(const std::string& name) const {
     for (const Declared& d : declared_)
         if (d.name == name) return d.option->count() > 0;
     throw Error("", "option --" + name + " not declared (a bug in " + program_ + ")");
-}
-
-// The first parser, kept for the programs not yet on Options (the bench).
-
-Args::Args(int argc, char** argv) {
-    for (int i = 1; i < argc; ++i) {
-        std::string word = argv[i];
-        if (word.rfind("--", 0) != 0 || word.size() < 3)
-            throw Error("", "unexpected argument '" + word + "' (options look like --name value)");
-        std::string name = word.substr(2);
-        std::string value;
-        if (const auto eq = name.find('='); eq != std::string::npos) {
-            value = name.substr(eq + 1);
-            name = name.substr(0, eq);
-        } else if (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0) {
-            value = argv[++i];
-        }
-        if (values_.count(name)) throw option_error(name, "given twice");
-        values_[name] = value;
-        read_[name] = false;
-    }
-}
-
-bool Args::has(const std::string& name) const { return values_.count(name) != 0; }
-
-std::string Args::text(const std::string& name, const std::string& fallback) {
-    if (!has(name)) return fallback;
-    read_[name] = true;
-    if (values_[name].empty()) throw option_error(name, "needs a value");
-    return values_[name];
-}
-
-int Args::integer(const std::string& name, int fallback, int lo, int hi) {
-    return has(name) ? read_integer(name, text(name, ""), lo, hi) : fallback;
-}
-
-float Args::number(const std::string& name, float fallback) {
-    return has(name) ? read_number(name, text(name, "")) : fallback;
-}
-
-std::pair<int, int> Args::size(const std::string& name, std::pair<int, int> fallback) {
-    return has(name) ? read_size(name, text(name, "")) : fallback;
-}
-
-bool Args::on_off(const std::string& name, bool fallback) {
-    return choice(name, fallback ? "on" : "off", {"on", "off"}) == "on";
-}
-
-std::string Args::choice(const std::string& name, const std::string& fallback,
-                         const std::vector<std::string>& choices) {
-    return has(name) ? read_choice(name, text(name, ""), choices) : fallback;
-}
-
-bool Args::flag(const std::string& name) {
-    if (!has(name)) return false;
-    read_[name] = true;
-    if (!values_[name].empty())
-        throw option_error(name, "takes no value, got '" + values_[name] + "'");
-    return true;
-}
-
-void Args::finish() const {
-    for (const auto& [name, was_read] : read_)
-        if (!was_read) throw option_error(name, "unknown option (see the chapter's README.md)");
 }
 
 namespace {
@@ -371,11 +309,11 @@ std::string one_line(const std::string& message) {
     return out;
 }
 
-namespace {
-/// main()'s error boundary around `body`: one line on stderr and status 1 for any exception.
-int boundary(const char* program, const std::function<void()>& body) {
+int run_program(const char* program, const char* about, int argc, char** argv,
+                const std::function<void(Options&)>& body) {
     try {
-        body();
+        Options options(program, about, std::vector<std::string>(argv + 1, argv + argc));
+        body(options);
         return 0;
     } catch (const Options::HelpShown&) {
         return 0;
@@ -393,22 +331,6 @@ int boundary(const char* program, const std::function<void()>& body) {
         std::cerr << program << ": error: unexpected exception\n";
         return 1;
     }
-}
-}  // namespace
-
-int run_program(const char* program, const char* about, int argc, char** argv,
-                const std::function<void(Options&)>& body) {
-    return boundary(program, [&] {
-        Options options(program, about, std::vector<std::string>(argv + 1, argv + argc));
-        body(options);
-    });
-}
-
-int run_program(const char* program, int argc, char** argv, const std::function<void(Args&)>& body) {
-    return boundary(program, [&] {
-        Args args(argc, argv);
-        body(args);
-    });
 }
 
 }  // namespace motor

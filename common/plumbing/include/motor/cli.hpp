@@ -30,7 +30,6 @@
 
 #include <deque>
 #include <functional>
-#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -104,39 +103,6 @@ private:
     std::deque<Value> values_;
 };
 
-/// The options of a program still on the first parser (declared by reading, then finish()):
-/// the bench's, until it moves to Options; Options replaces it.
-class Args {
-public:
-    /// Splits `argv` into options; throws motor::Error for a word that is not an option or
-    /// an option given twice.
-    Args(int argc, char** argv);
-
-    /// The value of `--name`, or `fallback` when absent.
-    std::string text(const std::string& name, const std::string& fallback);
-    /// The value of `--name` as an integer in [lo, hi]; throws motor::Error otherwise.
-    int integer(const std::string& name, int fallback, int lo, int hi);
-    /// The value of `--name` as a finite number; throws motor::Error otherwise.
-    float number(const std::string& name, float fallback);
-    /// `--name WxH` as two integers in [1, 16384], at most max_render_pixels in all.
-    std::pair<int, int> size(const std::string& name, std::pair<int, int> fallback);
-    /// `--name on|off`.
-    bool on_off(const std::string& name, bool fallback);
-    /// One of `choices` for `--name`, or `fallback`.
-    std::string choice(const std::string& name, const std::string& fallback,
-                       const std::vector<std::string>& choices);
-    /// True when the bare flag `--name` was given.
-    bool flag(const std::string& name);
-    /// True when `--name` was given at all.
-    bool has(const std::string& name) const;
-    /// Throws motor::Error naming the first option nobody read.
-    void finish() const;
-
-private:
-    std::map<std::string, std::string> values_;
-    std::map<std::string, bool> read_;
-};
-
 /// `message` made fit for one line of a terminal: control bytes (a newline, a tab, an
 /// escape) and bytes that are not UTF-8 become `\xNN`; valid UTF-8 is kept.
 std::string one_line(const std::string& message);
@@ -146,8 +112,5 @@ std::string one_line(const std::string& message);
 /// `program: error: ...` on stderr and gives exit status 1; success, and `--help`, give 0.
 int run_program(const char* program, const char* about, int argc, char** argv,
                 const std::function<void(Options&)>& body);
-
-/// The same boundary for a body on Args (the bench's, until it moves to Options).
-int run_program(const char* program, int argc, char** argv, const std::function<void(Args&)>& body);
 
 }  // namespace motor
