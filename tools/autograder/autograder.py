@@ -41,6 +41,9 @@ from make_starter import copy_project  # noqa: E402
 from solution_regions import is_marked, regions  # noqa: E402
 import project_files  # noqa: E402
 
+# A container may see the host's cores but be given one or two: compiling on all of them
+# would run it out of memory. AUTOGRADER_JOBS says otherwise.
+JOBS = int(os.environ.get("AUTOGRADER_JOBS", min(4, len(os.sched_getaffinity(0)))))
 MAX_FILE_BYTES = 1 << 20  # a source file of the course is a few kB; anything larger is not one
 CMAKE_NEEDED = (3, 25)    # CMakeLists.txt's cmake_minimum_required
 
@@ -164,7 +167,7 @@ def run_grade(layout, tree, out, keep=True):
     chapter, into `out`; (its results.json or None, what it printed)."""
     command = [sys.executable, str(layout.reference / "tools" / "grade.py"), "--build", str(layout.build),
                "--chapter", layout.chapter, "--submission", str(tree), "--work", str(layout.work / "grading"),
-               "--out", str(out), "--jobs", str(os.cpu_count() or 2)] + (["--keep"] if keep else [])
+               "--out", str(out), "--jobs", str(JOBS)] + (["--keep"] if keep else [])
     env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
     (out / "results.json").unlink(missing_ok=True)
     done = subprocess.run(command, capture_output=True, text=True, env=env)
@@ -244,7 +247,7 @@ def cmd_setup(layout):
     out = layout.work / "reference-grade"
     out.mkdir(parents=True, exist_ok=True)
     command = [sys.executable, str(layout.reference / "tools" / "grade.py"), "--build", str(layout.build),
-               "--chapter", layout.chapter, "--out", str(out), "--quiet", "--jobs", str(os.cpu_count() or 2)]
+               "--chapter", layout.chapter, "--out", str(out), "--quiet", "--jobs", str(JOBS)]
     done = subprocess.run(command, capture_output=True, text=True, env=dict(os.environ, PYTHONDONTWRITEBYTECODE="1"))
     try:
         graded = json.loads((out / "results.json").read_text())
