@@ -8,6 +8,7 @@ import re
 import sys
 import time
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "tools"))
 from progress import Progress, duration  # noqa: E402
 
