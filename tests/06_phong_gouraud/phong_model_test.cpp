@@ -81,6 +81,19 @@ std::vector<LightInCamera> one_light(const glm::vec3& position, const glm::vec3&
     return {{position, radiance}};
 }
 
+/// For the interpolation tests, which evaluate the model at the interpolated point: "" when
+/// the model gives its hand value (material 1, light and eye on n: 1.2), else a first line
+/// saying that the model, not the interpolation, is what is broken.
+std::string model_note() {
+    try {
+        const glm::vec3 c = phong_model(report_material(1), glm::vec3(1), {0, 0, -2}, {0, 0, 1}, glm::vec3(1),
+                                        one_light({0, 0, 5}), SpecularModel::phong);
+        if (glm::length(c - glm::vec3(1.2f)) <= 1e-5f) return "";
+    } catch (const std::exception&) {
+    }
+    return "this test needs phong_model(), which is broken (see PhongModel.HandComputedMirrorAndOffMirror)\n";
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------
@@ -354,14 +367,16 @@ TEST(Interpolation, PhongFindsTheHighlightGouraudMisses) {
     const glm::vec3 gouraud = gouraud_fragment(gouraud_corner_colors(context, t), centre);
     // At the centroid n = (0,0,1) = l = o: 0.5 + 0.7 = 1.2 exactly as by hand.
     expect_near(phong, {1.2, 1.2, 1.2}, 1e-5,
-                "Phong interpolation at the centroid: the interpolated normal is (0, 0, 1) = l = o, so 0.5 + 0.7");
+                model_note() +
+                    "Phong interpolation at the centroid: the interpolated normal is (0, 0, 1) = l = o, so 0.5 + 0.7");
     // At a corner the normal leans atan(½) = 26.57° outward and the eye (where the light is)
     // lies atan(¼) = 14.04° inward: n·l = cos 40.6°, diffuse 0.5·cos 40.6° = 0.380, and r is
     // 81° from o, (o·r)^32 < 1e-25. Gouraud's centroid blends three such corners: 0.380.
     const double corner = 0.5 * std::cos(std::atan(0.5) + std::atan(0.25));
     expect_near(gouraud, {corner, corner, corner}, 1e-5,
-                "Gouraud at the centroid: the mean of the three corner colours, each 0.5·cos 40.6° = 0.380 with no "
-                "highlight");
+                model_note() +
+                    "Gouraud at the centroid: the mean of the three corner colours, each 0.5·cos 40.6° = 0.380 with "
+                    "no highlight");
     EXPECT_GT(phong.x - gouraud.x, 0.8f) << "Phong's centroid " << phong.x << " should be brighter than Gouraud's "
                                          << gouraud.x << " by more than 0.8 (the highlight Gouraud misses)";
 }
@@ -401,7 +416,7 @@ TEST(Interpolation, InterpolatingPositionIsInterpolatingLAndO) {
                                                           std::pow(ro, double(context.material.shininess)));
         }
         expect_near(phong_fragment(context, t, b), expected, 2e-5,
-                    "Phong interpolation, trial " + std::to_string(trial) + ", barycentric (" +
+                    model_note() + "Phong interpolation, trial " + std::to_string(trial) + ", barycentric (" +
                         std::to_string(b.x) + ", " + std::to_string(b.y) + ", " + std::to_string(b.z) +
                         "): against N, L, O interpolated from the corners; interpolate the position and the normal, "
                         "normalise the normal");
