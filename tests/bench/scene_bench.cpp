@@ -269,24 +269,31 @@ struct Bench {
 
 /// Times frames of one variant: two warm-up frames, then at least `min_frames` and until
 /// `min_ms` have passed (at most `max_frames`). Leaves the variant's image in `target`.
+/// The fast renderer is timed as a user gets it: into the 8-bit image that is written
+/// (chapter-08 --frames, the window); its float frame, which equals it after to_8bit() and
+/// which plain_diff compares bit for bit with render()'s, is drawn once after the timing.
+/// Re-shading keeps the visibility buffer (FastOptions::keep_visibility), as the window does.
 Measured time_variant(const Bench& b, const Variant& v, motor::Framebuffer& target, motor::FastFrame& frame,
                       motor::ReferenceImage& reference) {
     RenderOptions options = motor::render_options(b.scene);
     v.change(options);
     motor::Light* blue = motor::find_light(b.scene, "blue");
+    motor::FastOptions fast = v.fast;
+    motor::Image image(target.width, target.height);
     std::function<void()> draw;
     switch (v.renderer) {
         case Renderer::plain:
             draw = [&] { motor::render(b.scene, b.camera, options, target); };
             break;
         case Renderer::fast:
-            draw = [&] { motor::render_fast(b.prepared, b.camera, options, target, v.fast, &frame); };
+            draw = [&] { motor::render_fast(b.prepared, b.camera, options, image, fast, &frame); };
             break;
         case Renderer::reshade:
-            motor::render_fast(b.prepared, b.camera, options, target, v.fast, &frame);
+            fast.keep_visibility = true;
+            motor::render_fast(b.prepared, b.camera, options, image, fast, &frame);
             draw = [&] {
                 if (blue) blue->on = !blue->on;  // the report's B key
-                motor::reshade(b.prepared, frame, target, v.fast);
+                motor::reshade(b.prepared, frame, image, fast);
             };
             break;
         case Renderer::reference:
@@ -306,12 +313,22 @@ Measured time_variant(const Bench& b, const Variant& v, motor::Framebuffer& targ
         samples.push_back(one.ms());
         for (std::size_t s = 0; s < stage_samples.size(); ++s) stage_samples[s].push_back(frame.counts().*stages[s].ms);
     }
-    if (v.renderer == Renderer::reshade && blue && blue->on != blue_was_on) {
-        blue->on = blue_was_on;  // the image compared is the scene as it is
-        motor::reshade(b.prepared, frame, target, v.fast);
-    }
+    if (blue) blue->on = blue_was_on;  // the image compared is the scene as it is
     Measured m{motor::summarize(samples), {}};
     for (const std::vector<double>& s : stage_samples) m.stage_ms.push_back(motor::summarize(s).median_ms);
+    if (v.renderer == Renderer::fast || v.renderer == Renderer::reshade) {
+        // The float frame for the metrics: a re-shade of the kept buffer for the reshade row
+        // (what it showed), a whole frame for the others.
+        if (v.renderer == Renderer::reshade) {
+            motor::render_fast(b.prepared, b.camera, options, target, fast, &frame);
+            if (blue) blue->on = !blue->on;
+            motor::reshade(b.prepared, frame, target, fast);
+            if (blue) blue->on = blue_was_on;
+            motor::reshade(b.prepared, frame, target, fast);
+        } else {
+            motor::render_fast(b.prepared, b.camera, options, target, fast, &frame);
+        }
+    }
     return m;
 }
 
