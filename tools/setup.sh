@@ -20,7 +20,7 @@ packages=(
 # its look; chromium: the headless check of tests/report/), `make bench`
 # plots and `make fuzz`; pass --all to include.
 if [[ "${1:-}" == "--all" ]]; then
-  packages+=(doxygen graphviz libjs-mathjax doxygen-awesome-css chromium gnuplot-nox clang libclang-rt-14-dev)
+  packages+=(doxygen graphviz libjs-mathjax doxygen-awesome-css chromium clang libclang-rt-14-dev)
 fi
 
 missing=()
