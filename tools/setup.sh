@@ -17,8 +17,8 @@ packages=(
   xvfb xdotool imagemagick python3  # the window's test (ctest -L gui) and Fig. 7's screenshot
 )
 # Extra tools for `make report` (libjs-mathjax: formulas without a network; doxygen-awesome-css:
-# its look; chromium: the headless check of tests/report/), `make bench`
-# plots and `make fuzz`; pass --all to include.
+# its look; chromium: the headless check of tests/report/) and `make fuzz` (clang with
+# libFuzzer); pass --all to include.
 if [[ "${1:-}" == "--all" ]]; then
   packages+=(doxygen graphviz libjs-mathjax doxygen-awesome-css chromium clang libclang-rt-14-dev)
 fi
