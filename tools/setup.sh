@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev      # graded suites
   libbenchmark-dev               # micro-benchmarks
   libsdl2-dev                    # chapter 08's window (--window, make view; optional at build time)
+  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri  # gl-reference: Mesa's llvmpipe, the gl tests and the bench's peer
   xvfb xdotool imagemagick python3  # the window's test (ctest -L gui) and Fig. 7's screenshot
 )
 # Extra tools for `make report` (libjs-mathjax: formulas without a network; doxygen-awesome-css:
