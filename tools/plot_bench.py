@@ -191,30 +191,38 @@ def overlaps(a, b):
 def place_labels(points, obstacles, area, size):
     """Greedy placement: for each (x, y, text), the first of a ring of candidate spots at
     growing distance whose box stays inside `area` and overlaps no placed label and no
-    obstacle (the markers). Returns (x, y, anchor, text, leader) per point."""
+    obstacle (the markers, the front's line). Where every spot touches an obstacle, the
+    first that overlaps no label is taken (a leader line then shows whose it is); where
+    even that fails, the point goes unlabelled (its row is named in the table beside the
+    panel) and a line on stderr says so. No two labels ever overlap.
+    Returns (x, y, anchor, text, leader) per labelled point."""
     placed, boxes = [], []
     for px, py, label in points:
         w, h = text_width(label, size), size * 1.15
         choice = None
-        for dist in (7, 12, 20, 30, 44, 60, 80):
-            for dx, dy in ((1, -1), (1, 1), (-1, -1), (-1, 1), (1, 0), (-1, 0), (0, -1.4), (0, 1.6)):
-                lx = px + dx * dist
-                ly = py + dy * dist
-                if dx > 0:
-                    box, anchor = (lx, ly - h / 2, lx + w, ly + h / 2), "start"
-                elif dx < 0:
-                    box, anchor = (lx - w, ly - h / 2, lx, ly + h / 2), "end"
-                else:
-                    box, anchor = (lx - w / 2, ly - h / 2, lx + w / 2, ly + h / 2), "middle"
-                inside = box[0] >= area[0] and box[2] <= area[2] and box[1] >= area[1] and box[3] <= area[3]
-                if inside and not any(overlaps(box, b) for b in boxes + obstacles):
-                    choice = (lx, ly + size * 0.35, anchor, label, dist > 12)
-                    boxes.append(box)
+        for avoid in (obstacles, []):
+            for dist in (7, 12, 20, 30, 44, 60, 80, 110, 150, 200):
+                for dx, dy in ((1, -1), (1, 1), (-1, -1), (-1, 1), (1, 0), (-1, 0), (0, -1.4), (0, 1.6)):
+                    lx = px + dx * dist
+                    ly = py + dy * dist
+                    if dx > 0:
+                        box, anchor = (lx, ly - h / 2, lx + w, ly + h / 2), "start"
+                    elif dx < 0:
+                        box, anchor = (lx - w, ly - h / 2, lx, ly + h / 2), "end"
+                    else:
+                        box, anchor = (lx - w / 2, ly - h / 2, lx + w / 2, ly + h / 2), "middle"
+                    inside = box[0] >= area[0] and box[2] <= area[2] and box[1] >= area[1] and box[3] <= area[3]
+                    if inside and not any(overlaps(box, b) for b in boxes + avoid):
+                        choice = (lx, ly + size * 0.35, anchor, label, dist > 12)
+                        boxes.append(box)
+                        break
+                if choice:
                     break
             if choice:
                 break
-        if choice is None:  # nowhere free: say so in the name rather than draw over another
-            raise SystemExit(f"plot: no free place for the label '{label}'")
+        if choice is None:
+            print(f"plot: no free place for the label '{label}': it is named in the table only", file=sys.stderr)
+            continue
         placed.append(choice)
     return placed
 
