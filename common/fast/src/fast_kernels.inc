@@ -218,13 +218,10 @@ void phong_pass(const PhongKernel& K, int l0, int n, RowScratch& s) {
             cr = lit ? cr + diffuse.x : cr, cg = lit ? cg + diffuse.y : cg, cb = lit ? cb + diffuse.z : cb;
             // [fast_specular_flag]
             const float cosine = specular_cosine(model, nrm, dir, o, n_dot_l);
-            const float mr = cr + off[l][0], mg = cg + off[l][1], mb = cb + off[l][2];
-            float m = mg < mr ? mg : mr;
-            m = mb < m ? mb : m;
-            const std::uint32_t e = (std::bit_cast<std::uint32_t>(m) >> 23) & 255u;
             // The flag as float arithmetic: GCC does not vectorise this loop when the bools
             // of several compares are combined into one mask.
-            const float matters = cosine >= thr[l][e] ? 1.0f : 0.0f;
+            const float matters =
+                cosine >= highlight_threshold(thr[l], off[l][0], off[l][1], off[l][2], cr, cg, cb) ? 1.0f : 0.0f;
             const float highlight = (lit ? 1.0f : 0.0f) * view * (cosine > 0.0f ? 1.0f : 0.0f) * has_spec[l];
             flag = std::max(flag, matters * highlight);
             // [fast_specular_flag]
@@ -243,6 +240,96 @@ void phong_pass(const PhongKernel& K, int l0, int n, RowScratch& s) {
         view_[i] = view;
         cr_[i] = cr, cg_[i] = cg, cb_[i] = cb;
         flag_[i] = flag;
+    }
+}
+
+/// replay()'s start for pixels [begin, end) of a row: the ambient term, as illumination()
+/// starts its sum.
+template <bool Tex>
+void replay_ambient(const PhongKernel& K, int begin, int end, RowScratch& s) {
+    const float* __restrict ar = s.ar.data();
+    const float* __restrict ag = s.ag.data();
+    const float* __restrict ab = s.ab.data();
+    float* __restrict cr = s.cr.data();
+    float* __restrict cg = s.cg.data();
+    float* __restrict cb = s.cb.data();
+    const Material material = K.material;
+    const glm::vec3 ambient_light = K.ambient_light;
+#pragma GCC ivdep
+    for (int i = begin; i < end; ++i) {
+        const glm::vec3 albedo(Tex ? ar[i] : 1.0f, Tex ? ag[i] : 1.0f, Tex ? ab[i] : 1.0f);
+        const glm::vec3 c = ambient_term(material, albedo, ambient_light);
+        cr[i] = c.x, cg[i] = c.y, cb[i] = c.z;
+    }
+}
+
+/// replay()'s first half of light `l` for pixels [begin, end): its diffuse term added where
+/// n·l > 0, and `want` set to 1 where a flagged pixel's highlight may change the sum so far
+/// (specular_negligible() on the colour as it now is), 0 elsewhere.
+template <bool Tex>
+void replay_diffuse(const PhongKernel& K, int l, int begin, int end, RowScratch& s) {
+    const float* __restrict ar = s.ar.data();
+    const float* __restrict ag = s.ag.data();
+    const float* __restrict ab = s.ab.data();
+    float* __restrict cr = s.cr.data();
+    float* __restrict cg = s.cg.data();
+    float* __restrict cb = s.cb.data();
+    const float* __restrict view = s.view.data();
+    const float* __restrict flag = s.flag.data();
+    float* __restrict want = s.want.data();
+    const std::size_t stride = static_cast<std::size_t>(s.capacity);
+    const float* __restrict ndl = s.ndl.data() + static_cast<std::size_t>(l) * stride;
+    const float* __restrict cs = s.cs.data() + static_cast<std::size_t>(l) * stride;
+    const LightTerms& L = K.lights[static_cast<std::size_t>(l)];
+    const Material material = K.material;
+    const glm::vec3 radiance = L.light.radiance, off = L.off;
+    const float has_spec = L.has_spec ? 1.0f : 0.0f;
+    const float* thr = L.thr.data();
+#pragma GCC ivdep
+    for (int i = begin; i < end; ++i) {
+        const glm::vec3 albedo(Tex ? ar[i] : 1.0f, Tex ? ag[i] : 1.0f, Tex ? ab[i] : 1.0f);
+        const float n_dot_l = ndl[i];
+        const bool lit = n_dot_l > 0.0f;
+        const glm::vec3 diffuse = diffuse_term(material, albedo, radiance, n_dot_l);
+        float r = cr[i], g = cg[i], b = cb[i];
+        r = lit ? r + diffuse.x : r, g = lit ? g + diffuse.y : g, b = lit ? b + diffuse.z : b;
+        cr[i] = r, cg[i] = g, cb[i] = b;
+        const float cosine = cs[i];
+        const float matters = cosine >= highlight_threshold(thr, off.x, off.y, off.z, r, g, b) ? 1.0f : 0.0f;
+        want[i] = flag[i] * (lit ? 1.0f : 0.0f) * view[i] * has_spec * (cosine > 0.0f ? 1.0f : 0.0f) * matters;
+    }
+}
+
+/// replay()'s second half of light `l`: its specular term added where `want` is set, from
+/// the power `power` holds there (specular_term() with the power taken before).
+void replay_specular(const PhongKernel& K, int l, int begin, int end, RowScratch& s) {
+    float* __restrict cr = s.cr.data();
+    float* __restrict cg = s.cg.data();
+    float* __restrict cb = s.cb.data();
+    const float* __restrict want = s.want.data();
+    const float* __restrict power = s.power.data();
+    const Material material = K.material;
+    const glm::vec3 radiance = K.lights[static_cast<std::size_t>(l)].light.radiance;
+#pragma GCC ivdep
+    for (int i = begin; i < end; ++i) {
+        const glm::vec3 specular = specular_term<PowerTaken>(material, radiance, power[i]);
+        const bool add = want[i] > 0.0f;
+        cr[i] = add ? cr[i] + specular.x : cr[i];
+        cg[i] = add ? cg[i] + specular.y : cg[i];
+        cb[i] = add ? cb[i] + specular.z : cb[i];
+    }
+}
+
+/// The colours of pixels [begin, end) as glm::clamp(c, 0, 1) leaves them.
+void clamp_colours(int begin, int end, RowScratch& s) {
+    float* __restrict cr = s.cr.data();
+    float* __restrict cg = s.cg.data();
+    float* __restrict cb = s.cb.data();
+#pragma GCC ivdep
+    for (int i = begin; i < end; ++i) {
+        float r = cr[i], g = cg[i], b = cb[i];
+        r = r < 0.0f ? 0.0f : r, g = g < 0.0f ? 0.0f : g, b = b < 0.0f ? 0.0f : b;
+        cr[i] = 1.0f < r ? 1.0f : r, cg[i] = 1.0f < g ? 1.0f : g, cb[i] = 1.0f < b ? 1.0f : b;
     }
 }
 
@@ -293,7 +380,19 @@ void depth_test_span(float* __restrict d, std::int32_t* __restrict v, float* __r
     }
 }
 
-/// Writes a finished tile to the output, once: its colours (quantised by the course's
+/// The first `n` colours of a row's arrays as to_8bit() quantises them, into its bytes.
+void colour_bytes(int n, RowScratch& s) {
+    const float* __restrict cr = s.cr.data();
+    const float* __restrict cg = s.cg.data();
+    const float* __restrict cb = s.cb.data();
+    std::uint8_t* __restrict r8 = s.r8.data();
+    std::uint8_t* __restrict g8 = s.g8.data();
+    std::uint8_t* __restrict b8 = s.b8.data();
+#pragma GCC ivdep
+    for (int i = 0; i < n; ++i) r8[i] = to_8bit(cr[i]), g8[i] = to_8bit(cg[i]), b8[i] = to_8bit(cb[i]);
+}
+
+/// Writes a finished tile to the output, once: its colours (unless shading wrote them there) (quantised by the course's
 /// to_8bit(), as Framebuffer::to_image() does, or as floats) and, with `depth`, its depth
 /// keys where spans reached, "nothing drawn" elsewhere.
 void resolve_tile(const TileView& T, const FrameOutput& out, bool depth) {
@@ -301,7 +400,7 @@ void resolve_tile(const TileView& T, const FrameOutput& out, bool depth) {
         const std::size_t at = static_cast<std::size_t>(T.y0 + j) * static_cast<std::size_t>(out.width) +
                                static_cast<std::size_t>(T.x0);
         const glm::vec3* __restrict c = T.color + static_cast<std::size_t>(j) * static_cast<std::size_t>(T.w);
-        if (out.rgb) {
+        if (out.rgb && !T.rgb) {
             Rgb8* __restrict o = out.rgb + at;
             for (int i = 0; i < T.w; ++i) o[i] = {to_8bit(c[i].x), to_8bit(c[i].y), to_8bit(c[i].z)};
         }

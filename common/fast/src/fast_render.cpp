@@ -170,6 +170,18 @@ struct ShadeObject {
     PhongKernel kernel;
 };
 
+/// Lanes a vector loop over a run may compute past the run's end (the widest vector path's
+/// width): the run loops round their count up to it, so that a short run takes the vector
+/// loop too instead of a scalar remainder. What they compute past the end is written where
+/// the next run (or nothing) overwrites it, and read from the row's next pixels, so every
+/// buffer they touch has this many more floats.
+constexpr int run_padding = 16;
+
+/// The shortest run the vector loop takes; a shorter one is interpolated pixel by pixel.
+/// Measured from 1 to 12 (one thread, the 3.7k bunny at 3840 × 2160 and the 69k bunny at
+/// 400 × 400 and 3840 × 2160): 4 was within 1 % of the best on each.
+constexpr int run_shortest = 4;
+
 /// One thread's scratch: the buffers of the tile it is drawing (sized to stay in its core's
 /// L2 cache), and for one row of it the covered pixels and the structure-of-arrays values of
 /// the shading loop.
@@ -179,6 +191,8 @@ struct RowScratch {
     std::vector<float> px, py, pz, nx, ny, nz, ar, ag, ab;
     std::vector<float> ox, oy, oz, cr, cg, cb;
     std::vector<float> view, flag;  ///< 0 or 1: floats, so every mask of the loop is a float compare's
+    std::vector<float> want, power;  ///< replay: 0 or 1 where a light's highlight is added, and its power there
+    std::vector<std::uint8_t> r8, g8, b8;  ///< the colours as to_8bit() quantises them
     std::vector<float> ndl, cs;  ///< per light, `capacity` floats each
     /// The tile's depth, colour, and (unless the frame keeps them for reshade()) its
     /// visibility, weights and reached columns per row.
@@ -190,7 +204,7 @@ struct RowScratch {
 
     void reserve(int tile_size, int lights) {
         const int width = tile_size;
-        const std::size_t tile = static_cast<std::size_t>(tile_size) * static_cast<std::size_t>(tile_size);
+        const std::size_t tile = static_cast<std::size_t>(tile_size) * static_cast<std::size_t>(tile_size) + run_padding;
         if (tile_depth.size() < tile) {
             for (auto* v : {&tile_depth, &tile_bx, &tile_by, &tile_bz}) v->resize(tile);
             tile_vis.resize(tile);
@@ -198,12 +212,14 @@ struct RowScratch {
             tile_lo.resize(static_cast<std::size_t>(tile_size));
             tile_hi.resize(static_cast<std::size_t>(tile_size));
         }
-        if (width > capacity) {
-            capacity = width;
-            for (auto* v : {&x, &id, &sub_x, &sub_id}) v->resize(width);
-            for (auto* v : {&view, &flag}) v->resize(width);
+        if (width + run_padding > capacity) {
+            capacity = width + run_padding;
+            const auto size = static_cast<std::size_t>(capacity);
+            for (auto* v : {&x, &id, &sub_x, &sub_id}) v->resize(size);
+            for (auto* v : {&view, &flag, &want, &power}) v->resize(size);
+            for (auto* v : {&r8, &g8, &b8}) v->resize(size);
             for (auto* v : {&px, &py, &pz, &nx, &ny, &nz, &ar, &ag, &ab, &ox, &oy, &oz, &cr, &cg, &cb})
-                v->resize(width);
+                v->resize(size);
             light_capacity = 0;
         }
         if (lights > light_capacity) light_capacity = lights;
@@ -661,7 +677,14 @@ struct TileRow {
     const float* bx;
     const float* by;
     const float* bz;
-    glm::vec3* color;
+    glm::vec3* color;  ///< the tile's float colours, when `rgb` is null
+    Rgb8* rgb;         ///< or the output image's row itself, written as to_8bit() quantises it
+
+    /// Sets the colour of column x (clamped to [0, 1] already).
+    void put(int x, const glm::vec3& c) const {
+        if (rgb) rgb[x] = {to_8bit(c.x), to_8bit(c.y), to_8bit(c.z)};
+        else color[x] = c;
+    }
 };
 
 /// A tile being drawn: its pixels [x0, x0 + w) × [y0, y0 + h) and its buffers. Depth and
@@ -680,11 +703,17 @@ struct TileView {
     std::int32_t* lo = nullptr;
     std::int32_t* hi = nullptr;
     std::size_t reach_stride = 1;
+    /// With a deferred frame drawn into an 8-bit image, shading writes the image's pixels
+    /// itself (row j at rgb + j·rgb_stride), not the tile's float colours: nothing is left
+    /// to resolve but depth.
+    Rgb8* rgb = nullptr;
+    std::size_t rgb_stride = 0;
 
     /// Row j's weights and colours.
     TileRow row(int j) const {
         const std::size_t at = static_cast<std::size_t>(j) * stride;
-        return {bx + at, by + at, bz + at, color + static_cast<std::size_t>(j) * static_cast<std::size_t>(w)};
+        return {bx + at, by + at, bz + at, color + static_cast<std::size_t>(j) * static_cast<std::size_t>(w),
+                rgb ? rgb + static_cast<std::size_t>(j) * rgb_stride : nullptr};
     }
     /// Row j's first reached column.
     std::int32_t& lo_of(int j) const { return lo[static_cast<std::size_t>(j) * reach_stride]; }
@@ -707,6 +736,23 @@ struct FrameOutput {
 inline glm::vec3 corner(const float* xyz, int k) { return {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}; }
 
 // ---- the vector paths ------------------------------------------------------------------------
+
+/// The cosine below which a light's highlight cannot change the colour (r, g, b): its
+/// threshold `thr` (LightTerms::thr) for the exponent of the smallest channel the highlight
+/// adds to (`off` +∞ on the channels it leaves alone). Written for the vector loops: float
+/// selects and a table read, which GCC vectorises.
+inline float highlight_threshold(const float* thr, float off_r, float off_g, float off_b, float r, float g, float b) {
+    const float mr = r + off_r, mg = g + off_g, mb = b + off_b;
+    float m = mg < mr ? mg : mr;
+    m = mb < m ? mb : m;
+    return thr[(std::bit_cast<std::uint32_t>(m) >> 23) & 255u];
+}
+
+/// The `Math` of specular_term() for a power taken before: its "cosine" is cos^ρ itself
+/// (replay(), which takes powf() in scalar code and adds the terms in vector loops).
+struct PowerTaken {
+    static float pow(float power, float) { return power; }
+};
 
 // The loops that carry most of the work (fast_kernels.inc) are compiled once for each vector
 // path and chosen when a frame starts: one binary uses AVX-512 where the CPU has it, AVX2 or
@@ -781,6 +827,26 @@ void depth_test_span(A&&... a) {
 template <class... A>
 void resolve_tile(A&&... a) {
     MOTOR_ON_PATH(resolve_tile(std::forward<A>(a)...))
+}
+template <bool Tex, class... A>
+void replay_ambient(A&&... a) {
+    MOTOR_ON_PATH(replay_ambient<Tex>(std::forward<A>(a)...))
+}
+template <bool Tex, class... A>
+void replay_diffuse(A&&... a) {
+    MOTOR_ON_PATH(replay_diffuse<Tex>(std::forward<A>(a)...))
+}
+template <class... A>
+void replay_specular(A&&... a) {
+    MOTOR_ON_PATH(replay_specular(std::forward<A>(a)...))
+}
+template <class... A>
+void clamp_colours(A&&... a) {
+    MOTOR_ON_PATH(clamp_colours(std::forward<A>(a)...))
+}
+template <class... A>
+void colour_bytes(A&&... a) {
+    MOTOR_ON_PATH(colour_bytes(std::forward<A>(a)...))
 }
 #undef MOTOR_ON_PATH
 // [fast_vector_paths]
@@ -1054,39 +1120,34 @@ PhongKernel phong_kernel(const ShadingContext& c, bool skip) {
     return k;
 }
 
-/// The smallest channel a light's specular term adds to, and the negligibility test on it.
-inline bool specular_negligible(const LightTerms& L, const glm::vec3& c, float cosine) {
-    const float r = c.x + L.off.x, g = c.y + L.off.y, b = c.z + L.off.z;
-    float m = g < r ? g : r;
-    m = b < m ? b : m;
-    const std::uint32_t e = (std::bit_cast<std::uint32_t>(m) >> 23) & 255u;
-    return cosine < L.thr[e];
-}
-
-/// illumination()'s sum for a flagged pixel, again from its stored dot products and from
-/// its own terms, with every specular term that can matter computed with Math's power.
+/// illumination()'s sum again for the flagged pixels of a row (those between the first and
+/// the last flagged, where the others come out as they were), from their stored dot products
+/// and their own terms, with every specular term that can change the sum: a light at a time,
+/// its diffuse term and the test in one vector loop, Math's power in scalar code where the
+/// test says the term matters, and the terms added in another vector loop. Leaves the
+/// colours clamped.
 template <class Math>
-glm::vec3 replay(const PhongKernel& K, const RowScratch& s, int i, bool textured, long long& powf_calls) {
-    const auto at = static_cast<std::size_t>(i);
-    const glm::vec3 albedo = textured ? glm::vec3(s.ar[at], s.ag[at], s.ab[at]) : glm::vec3(1.0f);
-    glm::vec3 color = ambient_term(K.material, albedo, K.ambient_light);
-    const bool view = s.view[at] > 0.0f;
+void replay(const PhongKernel& K, int n, bool textured, RowScratch& s, long long& powf_calls) {
+    int begin = 0, end = n;
+    while (begin < end && !(s.flag[static_cast<std::size_t>(begin)] > 0.0f)) ++begin;
+    while (end > begin && !(s.flag[static_cast<std::size_t>(end - 1)] > 0.0f)) --end;
+    if (begin == end) return;
+    textured ? replay_ambient<true>(K, begin, end, s) : replay_ambient<false>(K, begin, end, s);
     const std::size_t stride = static_cast<std::size_t>(s.capacity);
-    for (std::size_t l = 0; l < K.lights.size(); ++l) {
-        const LightTerms& L = K.lights[l];
-        const float n_dot_l = s.ndl[l * stride + at];
-        if (!(n_dot_l > 0.0f)) continue;
-        color += diffuse_term(K.material, albedo, L.light.radiance, n_dot_l);
-        if (!view || !L.has_spec) continue;
+    for (int l = 0; l < static_cast<int>(K.lights.size()); ++l) {
+        textured ? replay_diffuse<true>(K, l, begin, end, s) : replay_diffuse<false>(K, l, begin, end, s);
         // [fast_replay]
-        const float cosine = s.cs[l * stride + at];
-        if (cosine > 0.0f && !specular_negligible(L, color, cosine)) {
-            color += specular_term<Math>(K.material, L.light.radiance, cosine);
+        const float* cosine = s.cs.data() + static_cast<std::size_t>(l) * stride;
+        for (int i = begin; i < end; ++i) {
+            const auto j = static_cast<std::size_t>(i);
+            if (!(s.want[j] > 0.0f)) continue;
+            s.power[j] = Math::pow(cosine[j], K.material.shininess);  // specular_term()'s power
             ++powf_calls;
         }
         // [fast_replay]
+        replay_specular(K, l, begin, end, s);
     }
-    return color;
+    clamp_colours(begin, end, s);
 }
 
 // [fast_specialise]
@@ -1126,7 +1187,6 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int tile, const T
     const bool textured_object = so.texture != nullptr;
     const Mesh& mesh = so.object->mesh;
     const ObjectFrame& of = *so.frame;
-    glm::vec3* out = row.color;
     for (int i = 0; i < n;) {
         const std::int32_t id = ids[i];
         int end = i + 1;
@@ -1147,13 +1207,15 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int tile, const T
         const float* P = t.corner_p;
         const float* N = t.corner_n;
         if constexpr (Mode == ShadingMode::phong && Vector) {
-            // A long run of an untextured face: its pixels in one vector loop.
-            if (end - i >= 8 && !textured) {
+            // A run of an untextured face: its pixels in one vector loop, rounded up to
+            // whole vectors (run_padding).
+            if (end - i >= run_shortest && !textured) {
                 const std::size_t at = static_cast<std::size_t>(xs[i]);
+                const int lanes = (end - i + run_padding - 1) / run_padding * run_padding;
                 if (job.perspective)
-                    interpolate_run<true>(P, N, row.bx + at, row.by + at, row.bz + at, end - i, s, i);
+                    interpolate_run<true>(P, N, row.bx + at, row.by + at, row.bz + at, lanes, s, i);
                 else
-                    interpolate_run<false>(P, N, row.bx + at, row.by + at, row.bz + at, end - i, s, i);
+                    interpolate_run<false>(P, N, row.bx + at, row.by + at, row.bz + at, lanes, s, i);
                 if (textured_object)
                     for (; i < end; ++i) {
                         const auto j = static_cast<std::size_t>(i);
@@ -1168,21 +1230,20 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int tile, const T
             const glm::vec3 albedo =
                 textured ? sample(*so.texture, interpolate_uv(uv, bary), job.sampler) : glm::vec3(1.0f);
             if constexpr (Mode == ShadingMode::flat) {
-                out[xs[i]] = glm::clamp(lit_with(chunk.faces[static_cast<std::size_t>(t.face)].lit, albedo), 0.0f, 1.0f);
+                row.put(xs[i], glm::clamp(lit_with(chunk.faces[static_cast<std::size_t>(t.face)].lit, albedo), 0.0f, 1.0f));
             } else if constexpr (Mode == ShadingMode::gouraud) {
-                out[xs[i]] = glm::clamp(
-                    lit_with({interpolate({lit[0].specular, lit[1].specular, lit[2].specular}, bary),
-                              interpolate({lit[0].scaled, lit[1].scaled, lit[2].scaled}, bary)},
-                             albedo),
-                    0.0f, 1.0f);
+                row.put(xs[i], glm::clamp(lit_with({interpolate({lit[0].specular, lit[1].specular, lit[2].specular}, bary),
+                                                    interpolate({lit[0].scaled, lit[1].scaled, lit[2].scaled}, bary)},
+                                                   albedo),
+                                          0.0f, 1.0f));
             } else {
                 const glm::vec3 p = interpolate({corner(P, 0), corner(P, 1), corner(P, 2)}, bary);
                 const glm::vec3 nrm = interpolate({corner(N, 0), corner(N, 1), corner(N, 2)}, bary);
                 if constexpr (!Vector) {
-                    out[xs[i]] = glm::clamp(illumination<Math>(so.context.material, albedo, p, Math::normalize(nrm),
-                                                               so.context.ambient_light, so.context.lights,
-                                                               so.context.specular),
-                                            0.0f, 1.0f);
+                    row.put(xs[i], glm::clamp(illumination<Math>(so.context.material, albedo, p, Math::normalize(nrm),
+                                                                 so.context.ambient_light, so.context.lights,
+                                                                 so.context.specular),
+                                              0.0f, 1.0f));
                 } else {
                     const auto j = static_cast<std::size_t>(i);
                     s.px[j] = p.x, s.py[j] = p.y, s.pz[j] = p.z;
@@ -1197,11 +1258,19 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int tile, const T
         const bool blinn = job.specular == SpecularModel::blinn_phong;
         if (blinn) textured_object ? phong_lights<true, true>(K, n, s) : phong_lights<true, false>(K, n, s);
         else textured_object ? phong_lights<false, true>(K, n, s) : phong_lights<false, false>(K, n, s);
-        // The last pass left the colours clamped; a flagged pixel's is made again.
-        for (int i = 0; i < n; ++i) {
-            const auto j = static_cast<std::size_t>(i);
-            out[xs[i]] = s.flag[j] > 0.0f ? glm::clamp(replay<Math>(K, s, i, textured_object, powf_calls), 0.0f, 1.0f)
-                                          : glm::vec3(s.cr[j], s.cg[j], s.cb[j]);
+        // The last pass left the colours clamped; the flagged pixels' are made again.
+        replay<Math>(K, n, textured_object, s, powf_calls);
+        if (row.rgb) {
+            colour_bytes(n, s);
+            for (int i = 0; i < n; ++i) {
+                const auto j = static_cast<std::size_t>(i);
+                row.rgb[xs[i]] = {s.r8[j], s.g8[j], s.b8[j]};
+            }
+        } else {
+            for (int i = 0; i < n; ++i) {
+                const auto j = static_cast<std::size_t>(i);
+                row.color[xs[i]] = glm::vec3(s.cr[j], s.cg[j], s.cb[j]);
+            }
         }
     }
 }
@@ -1255,8 +1324,26 @@ void fill_background(glm::vec3* out, int n, const glm::vec3& background) {
     for (; i < n; ++i) out[i] = background;
 }
 
-/// The buffers of `tile`: the thread's scratch, or the frame's own where it keeps them.
-TileView tile_view(FastFrameData& F, RowScratch& s, int tile) {
+/// Fills `n` 8-bit pixels with `c`: a grey (black included) as bytes (memset), any other
+/// colour from a 16-pixel pattern, block by block — not three byte stores a pixel.
+static_assert(sizeof(Rgb8) == 3, "fill_rgb() sets an 8-bit image as bytes");
+void fill_rgb(Rgb8* out, int n, Rgb8 c) {
+    if (n <= 0) return;
+    if (c.r == c.g && c.g == c.b) {
+        std::memset(static_cast<void*>(out), c.r, static_cast<std::size_t>(n) * sizeof(Rgb8));
+        return;
+    }
+    constexpr int block = 16;
+    std::array<Rgb8, block> pattern;
+    pattern.fill(c);
+    int i = 0;
+    for (; i + block <= n; i += block) std::memcpy(static_cast<void*>(out + i), pattern.data(), sizeof pattern);
+    for (; i < n; ++i) out[i] = c;
+}
+
+/// The buffers of `tile`: the thread's scratch, or the frame's own where it keeps them; with
+/// `direct`, the 8-bit output's own pixels for its colours.
+TileView tile_view(FastFrameData& F, RowScratch& s, int tile, Rgb8* direct = nullptr) {
     TileView v;
     v.tile = tile;
     const int tx = tile % F.tiles_x, ty = tile / F.tiles_x;
@@ -1277,25 +1364,34 @@ TileView tile_view(FastFrameData& F, RowScratch& s, int tile) {
         v.lo = s.tile_lo.data(), v.hi = s.tile_hi.data();
         v.reach_stride = 1;
     }
+    if (direct) {
+        v.rgb = direct + static_cast<std::size_t>(v.y0) * static_cast<std::size_t>(F.width) + static_cast<std::size_t>(v.x0);
+        v.rgb_stride = static_cast<std::size_t>(F.width);
+    }
     return v;
 }
 
 /// Shades the covered pixels of row j of a tile from its visibility buffer; the rest get the
 /// background.
 void shade_row(const ShadeJob& job, const std::vector<ShadeObject>& objects, const TileView& T, int j,
-               const glm::vec3& background, RowScratch& s, long long& covered, long long& powf_calls) {
+               const FrameOutput& output, RowScratch& s, long long& covered, long long& powf_calls) {
     const FastFrameData& F = *job.frame;
     const TileRow row = T.row(j);
-    glm::vec3* out = row.color;
     const std::int32_t* vis = T.vis + static_cast<std::size_t>(j) * T.stride;
     const int lo = T.lo_of(j), hi = std::max(lo, T.hi_of(j));
-    fill_background(out, lo, background);
-    fill_background(out + hi, T.w - hi, background);
+    if (row.rgb) {
+        fill_rgb(row.rgb, lo, output.background8);
+        fill_rgb(row.rgb + hi, T.w - hi, output.background8);
+    } else {
+        fill_background(row.color, lo, output.background);
+        fill_background(row.color + hi, T.w - hi, output.background);
+    }
     int n = 0;
     for (int x = lo; x < hi; ++x) {
         const std::int32_t id = vis[x];
         if (id < 0) {
-            out[x] = background;
+            if (row.rgb) row.rgb[x] = output.background8;
+            else row.color[x] = output.background;
             continue;
         }
         s.x[static_cast<std::size_t>(n)] = x;
@@ -1560,23 +1656,6 @@ void raster_tile(const FastFrameData& F, const TileView& T, RowScratch& s, bool 
     }
 }
 
-/// Fills `n` 8-bit pixels with `c`: a grey (black included) as bytes (memset), any other
-/// colour from a 16-pixel pattern, block by block — not three byte stores a pixel.
-static_assert(sizeof(Rgb8) == 3, "fill_rgb() sets an 8-bit image as bytes");
-void fill_rgb(Rgb8* out, int n, Rgb8 c) {
-    if (n <= 0) return;
-    if (c.r == c.g && c.g == c.b) {
-        std::memset(static_cast<void*>(out), c.r, static_cast<std::size_t>(n) * sizeof(Rgb8));
-        return;
-    }
-    constexpr int block = 16;
-    std::array<Rgb8, block> pattern;
-    pattern.fill(c);
-    int i = 0;
-    for (; i + block <= n; i += block) std::memcpy(static_cast<void*>(out + i), pattern.data(), sizeof pattern);
-    for (; i < n; ++i) out[i] = c;
-}
-
 /// A tile no triangle reaches: the background written once, its depth "nothing drawn", and
 /// its rows marked as reaching no column (what reshade() and object_at() read of a kept frame).
 void resolve_empty_tile(const TileView& T, const FrameOutput& out) {
@@ -1617,9 +1696,9 @@ void shade_tiles(FastFrameData& F, const ShadeJob& job, const std::vector<ShadeO
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
     for (int tile = 0; tile < F.tiles; ++tile) {
         RowScratch& s = F.scratch[static_cast<std::size_t>(thread_index())];
-        const TileView T = tile_view(F, s, tile);
+        const TileView T = tile_view(F, s, tile, out.rgb);
         const auto k = static_cast<std::size_t>(tile);
-        for (int j = 0; j < T.h; ++j) shade_row(job, objects, T, j, out.background, s, F.tile_pixels[k], F.tile_powf[k]);
+        for (int j = 0; j < T.h; ++j) shade_row(job, objects, T, j, out, s, F.tile_pixels[k], F.tile_powf[k]);
         resolve_tile(T, out, false);
     }
     for (int tile = 0; tile < F.tiles; ++tile) {
@@ -1661,9 +1740,9 @@ void size_frame(FastFrameData& F, const FastOptions& fast, int lights) {
     F.kept = fast.keep_visibility;
     if (F.kept) {
         F.vis.resize(pixels);
-        F.bx.resize(pixels);
-        F.by.resize(pixels);
-        F.bz.resize(pixels);
+        F.bx.resize(pixels + run_padding);
+        F.by.resize(pixels + run_padding);
+        F.bz.resize(pixels + run_padding);
         F.row_lo.assign(static_cast<std::size_t>(F.height) * static_cast<std::size_t>(F.tiles_x), 0);
         F.row_hi.assign(static_cast<std::size_t>(F.height) * static_cast<std::size_t>(F.tiles_x), 0);
     } else {
@@ -1818,7 +1897,7 @@ RenderStats draw_fast(const FastScene& prepared, int camera, const RenderOptions
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
     for (int tile = 0; tile < F.tiles; ++tile) {
         RowScratch& s = F.scratch[static_cast<std::size_t>(thread_index())];
-        const TileView T = tile_view(F, s, tile);
+        const TileView T = tile_view(F, s, tile, forward ? nullptr : out.rgb);
         const auto k = static_cast<std::size_t>(tile);
         Stopwatch part;
         if (tile_empty(F, tile)) {
@@ -1833,7 +1912,7 @@ RenderStats draw_fast(const FastScene& prepared, int camera, const RenderOptions
         part.restart();
         if (forward) covered = covered_in_tile(T);
         else
-            for (int j = 0; j < T.h; ++j) shade_row(shade_job, objects, T, j, scene.background, s, covered, powf_calls);
+            for (int j = 0; j < T.h; ++j) shade_row(shade_job, objects, T, j, out, s, covered, powf_calls);
         F.tile_shade_ms[k] = part.ms();
         part.restart();
         resolve_tile(T, out, true);
