@@ -177,6 +177,13 @@ struct ShadeObject {
 /// buffer they touch has this many more floats.
 constexpr int run_padding = 16;
 
+/// The covered pixels a tile's shading takes at once: rows are gathered until they hold this
+/// many, so that the vector loops run long and their fixed costs are paid per batch, not per
+/// row, while the batch's arrays stay in the L1 and L2 caches. Measured (one thread, the 3.7k
+/// and 69k bunnies at 400 × 400 and 3840 × 2160): one row at a time was 4–7 % slower at
+/// 400 × 400; 128 pixels 1–3 % slower than 512; 2048 within 1 % of 512.
+constexpr int shade_batch = 512;
+
 /// The shortest run the vector loop takes; a shorter one is interpolated pixel by pixel.
 /// Measured from 1 to 12 (one thread, the 3.7k bunny at 3840 × 2160 and the 69k bunny at
 /// 400 × 400 and 3840 × 2160): 4 was within 1 % of the best on each.
@@ -186,8 +193,11 @@ constexpr int run_shortest = 4;
 /// L2 cache), and for one row of it the covered pixels and the structure-of-arrays values of
 /// the shading loop.
 struct RowScratch {
-    std::vector<std::int32_t> x, id;
-    std::vector<std::int32_t> sub_x, sub_id;
+    /// A batch of covered pixels to shade: where each one's weights are (`at`, in the tile's
+    /// weight arrays), where its colour goes (`to`, TileView::put()), its drawn triangle;
+    /// and the same for the pixels of one object of them.
+    std::vector<std::int32_t> at, to, id;
+    std::vector<std::int32_t> sub_at, sub_to, sub_id;
     std::vector<float> px, py, pz, nx, ny, nz, ar, ag, ab;
     std::vector<float> ox, oy, oz, cr, cg, cb;
     std::vector<float> view, flag;  ///< 0 or 1: floats, so every mask of the loop is a float compare's
@@ -203,7 +213,8 @@ struct RowScratch {
     int light_capacity = 0;
 
     void reserve(int tile_size, int lights) {
-        const int width = tile_size;
+        // A batch holds shade_batch pixels and then up to a row more (shade_tile()).
+        const int width = shade_batch + tile_size;
         const std::size_t tile = static_cast<std::size_t>(tile_size) * static_cast<std::size_t>(tile_size) + run_padding;
         if (tile_depth.size() < tile) {
             for (auto* v : {&tile_depth, &tile_bx, &tile_by, &tile_bz}) v->resize(tile);
@@ -215,7 +226,7 @@ struct RowScratch {
         if (width + run_padding > capacity) {
             capacity = width + run_padding;
             const auto size = static_cast<std::size_t>(capacity);
-            for (auto* v : {&x, &id, &sub_x, &sub_id}) v->resize(size);
+            for (auto* v : {&at, &to, &id, &sub_at, &sub_to, &sub_id}) v->resize(size);
             for (auto* v : {&view, &flag, &want, &power}) v->resize(size);
             for (auto* v : {&r8, &g8, &b8}) v->resize(size);
             for (auto* v : {&px, &py, &pz, &nx, &ny, &nz, &ar, &ag, &ab, &ox, &oy, &oz, &cr, &cg, &cb})
@@ -673,19 +684,6 @@ struct ClassifiedBlock {
 
 /// One row of a tile as shading reads and writes it, indexed by the column in the tile: the
 /// weights the scan stored, and the colours.
-struct TileRow {
-    const float* bx;
-    const float* by;
-    const float* bz;
-    glm::vec3* color;  ///< the tile's float colours, when `rgb` is null
-    Rgb8* rgb;         ///< or the output image's row itself, written as to_8bit() quantises it
-
-    /// Sets the colour of column x (clamped to [0, 1] already).
-    void put(int x, const glm::vec3& c) const {
-        if (rgb) rgb[x] = {to_8bit(c.x), to_8bit(c.y), to_8bit(c.z)};
-        else color[x] = c;
-    }
-};
 
 /// A tile being drawn: its pixels [x0, x0 + w) × [y0, y0 + h) and its buffers. Depth and
 /// colour are the thread's own (row j, column i at j·w + i); the visibility, the weights and
@@ -709,11 +707,16 @@ struct TileView {
     Rgb8* rgb = nullptr;
     std::size_t rgb_stride = 0;
 
-    /// Row j's weights and colours.
-    TileRow row(int j) const {
-        const std::size_t at = static_cast<std::size_t>(j) * stride;
-        return {bx + at, by + at, bz + at, color + static_cast<std::size_t>(j) * static_cast<std::size_t>(w),
-                rgb ? rgb + static_cast<std::size_t>(j) * rgb_stride : nullptr};
+    /// Where the weights of pixel (column x, row j) are, in bx, by and bz.
+    std::int32_t weights_at(int x, int j) const { return static_cast<std::int32_t>(static_cast<std::size_t>(j) * stride) + x; }
+    /// Where its colour goes: in `rgb` when the tile writes the image itself, else in `color`.
+    std::int32_t colour_at(int x, int j) const {
+        return static_cast<std::int32_t>(static_cast<std::size_t>(j) * (rgb ? rgb_stride : static_cast<std::size_t>(w))) + x;
+    }
+    /// Sets the colour at `to` (colour_at()), clamped to [0, 1] already.
+    void put(std::int32_t to, const glm::vec3& c) const {
+        if (rgb) rgb[to] = {to_8bit(c.x), to_8bit(c.y), to_8bit(c.z)};
+        else color[to] = c;
     }
     /// Row j's first reached column.
     std::int32_t& lo_of(int j) const { return lo[static_cast<std::size_t>(j) * reach_stride]; }
@@ -1074,8 +1077,8 @@ inline void for_each_span(const DrawnTri& t, const Chunk& chunk, int bits, int y
 /// by their sum for perspective-correct weights: raster.hpp's fragment_weights(), written
 /// out, because calling it changed GCC's inlining in the shading loops (callgrind: 1.9 M more
 /// instructions in shade_list over 3 frames of the 69k bunny).
-inline glm::vec3 stored_weights(const TileRow& row, std::size_t at, bool perspective) {
-    const glm::vec3 b(row.bx[at], row.by[at], row.bz[at]);
+inline glm::vec3 stored_weights(const TileView& T, std::size_t at, bool perspective) {
+    const glm::vec3 b(T.bx[at], T.by[at], T.bz[at]);
     return perspective ? b / (b.x + b.y + b.z) : b;
 }
 
@@ -1176,13 +1179,14 @@ struct ShadeJob {
     MathMode math;  ///< the square roots and powers of the illumination model
 };
 
-/// Shades pixels (columns x[i] of a row of tile `tile`) showing drawn triangles id[i] of one
-/// object; writes their clamped colours into the row's colours. The pixels of one run (the
-/// same triangle, side by side) share its corners; their weights are the ones the scan
-/// stored.
+/// Shades pixels of a tile (weights at[i], colour to[i]: TileView::weights_at() and
+/// colour_at()) showing drawn triangles id[i] of one object; writes their clamped colours.
+/// The pixels of one run (the same triangle, side by side in the weight arrays) share its
+/// corners; their weights are the ones the scan stored.
 template <ShadingMode Mode, bool Vector, class Math>
-void shade_list_as(const ShadeJob& job, const ShadeObject& so, int tile, const TileRow& row, int n,
-                   const std::int32_t* xs, const std::int32_t* ids, RowScratch& s, long long& powf_calls) {
+void shade_list_as(const ShadeJob& job, const ShadeObject& so, const TileView& T, int n, const std::int32_t* at,
+                   const std::int32_t* to, const std::int32_t* ids, RowScratch& s, long long& powf_calls) {
+    const int tile = T.tile;
     const FastFrameData& F = *job.frame;
     const bool textured_object = so.texture != nullptr;
     const Mesh& mesh = so.object->mesh;
@@ -1190,7 +1194,7 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int tile, const T
     for (int i = 0; i < n;) {
         const std::int32_t id = ids[i];
         int end = i + 1;
-        while (end < n && ids[end] == id && xs[end] == xs[end - 1] + 1) ++end;
+        while (end < n && ids[end] == id && at[end] == at[end - 1] + 1) ++end;
         const Chunk& chunk = F.chunk_of(id);
         const DrawnTri& t = F.drawn(tile, id);
         const Triangle* tri = (textured_object || Mode == ShadingMode::gouraud)
@@ -1210,12 +1214,12 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int tile, const T
             // A run of an untextured face: its pixels in one vector loop, rounded up to
             // whole vectors (run_padding).
             if (end - i >= run_shortest && !textured) {
-                const std::size_t at = static_cast<std::size_t>(xs[i]);
+                const auto first = static_cast<std::size_t>(at[i]);
                 const int lanes = (end - i + run_padding - 1) / run_padding * run_padding;
                 if (job.perspective)
-                    interpolate_run<true>(P, N, row.bx + at, row.by + at, row.bz + at, lanes, s, i);
+                    interpolate_run<true>(P, N, T.bx + first, T.by + first, T.bz + first, lanes, s, i);
                 else
-                    interpolate_run<false>(P, N, row.bx + at, row.by + at, row.bz + at, lanes, s, i);
+                    interpolate_run<false>(P, N, T.bx + first, T.by + first, T.bz + first, lanes, s, i);
                 if (textured_object)
                     for (; i < end; ++i) {
                         const auto j = static_cast<std::size_t>(i);
@@ -1226,13 +1230,13 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int tile, const T
             }
         }
         for (; i < end; ++i) {
-            const glm::vec3 bary = stored_weights(row, static_cast<std::size_t>(xs[i]), job.perspective);
+            const glm::vec3 bary = stored_weights(T, static_cast<std::size_t>(at[i]), job.perspective);
             const glm::vec3 albedo =
                 textured ? sample(*so.texture, interpolate_uv(uv, bary), job.sampler) : glm::vec3(1.0f);
             if constexpr (Mode == ShadingMode::flat) {
-                row.put(xs[i], glm::clamp(lit_with(chunk.faces[static_cast<std::size_t>(t.face)].lit, albedo), 0.0f, 1.0f));
+                T.put(to[i], glm::clamp(lit_with(chunk.faces[static_cast<std::size_t>(t.face)].lit, albedo), 0.0f, 1.0f));
             } else if constexpr (Mode == ShadingMode::gouraud) {
-                row.put(xs[i], glm::clamp(lit_with({interpolate({lit[0].specular, lit[1].specular, lit[2].specular}, bary),
+                T.put(to[i], glm::clamp(lit_with({interpolate({lit[0].specular, lit[1].specular, lit[2].specular}, bary),
                                                     interpolate({lit[0].scaled, lit[1].scaled, lit[2].scaled}, bary)},
                                                    albedo),
                                           0.0f, 1.0f));
@@ -1240,7 +1244,7 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int tile, const T
                 const glm::vec3 p = interpolate({corner(P, 0), corner(P, 1), corner(P, 2)}, bary);
                 const glm::vec3 nrm = interpolate({corner(N, 0), corner(N, 1), corner(N, 2)}, bary);
                 if constexpr (!Vector) {
-                    row.put(xs[i], glm::clamp(illumination<Math>(so.context.material, albedo, p, Math::normalize(nrm),
+                    T.put(to[i], glm::clamp(illumination<Math>(so.context.material, albedo, p, Math::normalize(nrm),
                                                                  so.context.ambient_light, so.context.lights,
                                                                  so.context.specular),
                                               0.0f, 1.0f));
@@ -1260,49 +1264,43 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, int tile, const T
         else textured_object ? phong_lights<false, true>(K, n, s) : phong_lights<false, false>(K, n, s);
         // The last pass left the colours clamped; the flagged pixels' are made again.
         replay<Math>(K, n, textured_object, s, powf_calls);
-        if (row.rgb) {
+        if (T.rgb) {
             colour_bytes(n, s);
             for (int i = 0; i < n; ++i) {
                 const auto j = static_cast<std::size_t>(i);
-                row.rgb[xs[i]] = {s.r8[j], s.g8[j], s.b8[j]};
+                T.rgb[to[i]] = {s.r8[j], s.g8[j], s.b8[j]};
             }
         } else {
             for (int i = 0; i < n; ++i) {
                 const auto j = static_cast<std::size_t>(i);
-                row.color[xs[i]] = glm::vec3(s.cr[j], s.cg[j], s.cb[j]);
+                T.color[to[i]] = glm::vec3(s.cr[j], s.cg[j], s.cb[j]);
             }
         }
     }
 }
 
-void shade_list(const ShadeJob& job, const ShadeObject& so, int tile, const TileRow& row, int n, const std::int32_t* xs,
-                const std::int32_t* ids, RowScratch& s, long long& powf_calls) {
+void shade_list(const ShadeJob& job, const ShadeObject& so, const TileView& T, int n, const std::int32_t* at,
+                const std::int32_t* to, const std::int32_t* ids, RowScratch& s, long long& powf_calls) {
     // Flat and Gouraud light before the pixels (with the frame's Math there). The vector
     // loop takes exact square roots only; with fast ones Phong is illumination<FastMath>()
     // per pixel.
     switch (job.mode) {
         case ShadingMode::flat:
-            return shade_list_as<ShadingMode::flat, false, StandardMath>(job, so, tile, row, n, xs, ids, s, powf_calls);
+            return shade_list_as<ShadingMode::flat, false, StandardMath>(job, so, T, n, at, to, ids, s, powf_calls);
         case ShadingMode::gouraud:
-            return shade_list_as<ShadingMode::gouraud, false, StandardMath>(job, so, tile, row, n, xs, ids, s,
-                                                                            powf_calls);
+            return shade_list_as<ShadingMode::gouraud, false, StandardMath>(job, so, T, n, at, to, ids, s, powf_calls);
         case ShadingMode::phong:
             switch (job.math) {
                 case MathMode::exact:
                     if (job.specialise)
-                        return shade_list_as<ShadingMode::phong, true, StandardMath>(job, so, tile, row, n, xs, ids, s,
-                                                                                     powf_calls);
-                    return shade_list_as<ShadingMode::phong, false, StandardMath>(job, so, tile, row, n, xs, ids, s,
-                                                                                  powf_calls);
+                        return shade_list_as<ShadingMode::phong, true, StandardMath>(job, so, T, n, at, to, ids, s, powf_calls);
+                    return shade_list_as<ShadingMode::phong, false, StandardMath>(job, so, T, n, at, to, ids, s, powf_calls);
                 case MathMode::fast_pow:
                     if (job.specialise)
-                        return shade_list_as<ShadingMode::phong, true, FastPowMath>(job, so, tile, row, n, xs, ids, s,
-                                                                                    powf_calls);
-                    return shade_list_as<ShadingMode::phong, false, FastPowMath>(job, so, tile, row, n, xs, ids, s,
-                                                                                 powf_calls);
+                        return shade_list_as<ShadingMode::phong, true, FastPowMath>(job, so, T, n, at, to, ids, s, powf_calls);
+                    return shade_list_as<ShadingMode::phong, false, FastPowMath>(job, so, T, n, at, to, ids, s, powf_calls);
                 case MathMode::fast:
-                    return shade_list_as<ShadingMode::phong, false, FastMath>(job, so, tile, row, n, xs, ids, s,
-                                                                              powf_calls);
+                    return shade_list_as<ShadingMode::phong, false, FastMath>(job, so, T, n, at, to, ids, s, powf_calls);
             }
     }
 }
@@ -1371,50 +1369,63 @@ TileView tile_view(FastFrameData& F, RowScratch& s, int tile, Rgb8* direct = nul
     return v;
 }
 
-/// Shades the covered pixels of row j of a tile from its visibility buffer; the rest get the
-/// background.
-void shade_row(const ShadeJob& job, const std::vector<ShadeObject>& objects, const TileView& T, int j,
-               const FrameOutput& output, RowScratch& s, long long& covered, long long& powf_calls) {
-    const FastFrameData& F = *job.frame;
-    const TileRow row = T.row(j);
-    const std::int32_t* vis = T.vis + static_cast<std::size_t>(j) * T.stride;
-    const int lo = T.lo_of(j), hi = std::max(lo, T.hi_of(j));
-    if (row.rgb) {
-        fill_rgb(row.rgb, lo, output.background8);
-        fill_rgb(row.rgb + hi, T.w - hi, output.background8);
-    } else {
-        fill_background(row.color, lo, output.background);
-        fill_background(row.color + hi, T.w - hi, output.background);
-    }
-    int n = 0;
-    for (int x = lo; x < hi; ++x) {
-        const std::int32_t id = vis[x];
-        if (id < 0) {
-            if (row.rgb) row.rgb[x] = output.background8;
-            else row.color[x] = output.background;
-            continue;
-        }
-        s.x[static_cast<std::size_t>(n)] = x;
-        s.id[static_cast<std::size_t>(n)] = id;
-        ++n;
-    }
-    covered += n;
+/// Shades a batch of a tile's covered pixels (the lists of `s`), an object at a time.
+void shade_batch_of(const ShadeJob& job, const std::vector<ShadeObject>& objects, const TileView& T, int n,
+                    RowScratch& s, long long& powf_calls) {
     if (n == 0) return;
     if (objects.size() == 1) {
-        shade_list(job, objects[0], T.tile, row, n, s.x.data(), s.id.data(), s, powf_calls);
+        shade_list(job, objects[0], T, n, s.at.data(), s.to.data(), s.id.data(), s, powf_calls);
         return;
     }
+    const FastFrameData& F = *job.frame;
     for (std::size_t o = 0; o < objects.size(); ++o) {
         int m = 0;
         for (int i = 0; i < n; ++i) {
             const auto k = static_cast<std::size_t>(i);
             if (F.drawn(T.tile, s.id[k]).object != static_cast<std::int32_t>(o)) continue;
-            s.sub_x[static_cast<std::size_t>(m)] = s.x[k];
-            s.sub_id[static_cast<std::size_t>(m)] = s.id[k];
+            const auto to = static_cast<std::size_t>(m);
+            s.sub_at[to] = s.at[k], s.sub_to[to] = s.to[k], s.sub_id[to] = s.id[k];
             ++m;
         }
-        if (m > 0) shade_list(job, objects[o], T.tile, row, m, s.sub_x.data(), s.sub_id.data(), s, powf_calls);
+        if (m > 0) shade_list(job, objects[o], T, m, s.sub_at.data(), s.sub_to.data(), s.sub_id.data(), s, powf_calls);
     }
+}
+
+/// Shades the covered pixels of a tile from its visibility buffer, in batches of about
+/// shade_batch pixels gathered row by row; the rest get the background.
+void shade_tile(const ShadeJob& job, const std::vector<ShadeObject>& objects, const TileView& T,
+                const FrameOutput& output, RowScratch& s, long long& covered, long long& powf_calls) {
+    int n = 0;
+    for (int j = 0; j < T.h; ++j) {
+        const std::int32_t* vis = T.vis + static_cast<std::size_t>(j) * T.stride;
+        const int lo = T.lo_of(j), hi = std::max(lo, T.hi_of(j));
+        const std::int32_t row = T.colour_at(0, j);
+        if (T.rgb) {
+            fill_rgb(T.rgb + row, lo, output.background8);
+            fill_rgb(T.rgb + row + hi, T.w - hi, output.background8);
+        } else {
+            fill_background(T.color + row, lo, output.background);
+            fill_background(T.color + row + hi, T.w - hi, output.background);
+        }
+        const std::int32_t weights = T.weights_at(0, j);
+        for (int x = lo; x < hi; ++x) {
+            const std::int32_t id = vis[x];
+            if (id < 0) {
+                T.put(row + x, output.background);
+                continue;
+            }
+            const auto k = static_cast<std::size_t>(n);
+            s.at[k] = weights + x, s.to[k] = row + x, s.id[k] = id;
+            ++n;
+        }
+        if (n >= shade_batch) {
+            covered += n;
+            shade_batch_of(job, objects, T, n, s, powf_calls);
+            n = 0;
+        }
+    }
+    covered += n;
+    shade_batch_of(job, objects, T, n, s, powf_calls);
 }
 
 // ---- the frame ------------------------------------------------------------------------------
@@ -1642,15 +1653,15 @@ void raster_tile(const FastFrameData& F, const TileView& T, RowScratch& s, bool 
                     bys[x] = b0.y + w.bdx[1] * k;
                     bzs[x] = b0.z + w.bdx[2] * k;
                     if (forward) {
-                        s.sub_x[static_cast<std::size_t>(n)] = x;
-                        s.sub_id[static_cast<std::size_t>(n)] = id;
+                        const auto slot = static_cast<std::size_t>(n);
+                        s.sub_at[slot] = T.weights_at(x, j), s.sub_to[slot] = T.colour_at(x, j), s.sub_id[slot] = id;
                         ++n;
                     }
                 }
                 if (!forward) return;
                 shaded += n;
-                shade_list(*job, (*objects)[static_cast<std::size_t>(t.object)], T.tile, T.row(j), n, s.sub_x.data(),
-                           s.sub_id.data(), s, powf_calls);
+                shade_list(*job, (*objects)[static_cast<std::size_t>(t.object)], T, n, s.sub_at.data(),
+                           s.sub_to.data(), s.sub_id.data(), s, powf_calls);
             });
         }
     }
@@ -1698,7 +1709,7 @@ void shade_tiles(FastFrameData& F, const ShadeJob& job, const std::vector<ShadeO
         RowScratch& s = F.scratch[static_cast<std::size_t>(thread_index())];
         const TileView T = tile_view(F, s, tile, out.rgb);
         const auto k = static_cast<std::size_t>(tile);
-        for (int j = 0; j < T.h; ++j) shade_row(job, objects, T, j, out, s, F.tile_pixels[k], F.tile_powf[k]);
+        shade_tile(job, objects, T, out, s, F.tile_pixels[k], F.tile_powf[k]);
         resolve_tile(T, out, false);
     }
     for (int tile = 0; tile < F.tiles; ++tile) {
@@ -1912,7 +1923,7 @@ RenderStats draw_fast(const FastScene& prepared, int camera, const RenderOptions
         part.restart();
         if (forward) covered = covered_in_tile(T);
         else
-            for (int j = 0; j < T.h; ++j) shade_row(shade_job, objects, T, j, out, s, covered, powf_calls);
+            shade_tile(shade_job, objects, T, out, s, covered, powf_calls);
         F.tile_shade_ms[k] = part.ms();
         part.restart();
         resolve_tile(T, out, true);
