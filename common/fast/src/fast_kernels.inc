@@ -363,15 +363,17 @@ void interpolate_run(const float* __restrict P, const float* __restrict N,
 /// scan_triangle()'s depth test along `n` pixels of a span, k0 steps from its first centre, as
 /// selects so that it runs as a vector loop: the depth z0 + k·dz (float steps from the span's
 /// first centre) where it is nearer, and there the triangle `id` and its weights b0 + k·db.
+/// The loop runs over `lanes` ≥ n pixels (whole vectors, so that a short span takes it too);
+/// the ones past the span are written back as they were.
 void depth_test_span(float* __restrict d, std::int32_t* __restrict v, float* __restrict bx,
-                                         float* __restrict by, float* __restrict bz, int n, int k0, float z0, float dz,
-                                         std::int32_t id, glm::vec3 b0, const float (&db)[3]) {
+                                         float* __restrict by, float* __restrict bz, int n, int lanes, int k0, float z0,
+                                         float dz, std::int32_t id, glm::vec3 b0, const float (&db)[3]) {
     const float b0x = b0.x, b0y = b0.y, b0z = b0.z, dbx = db[0], dby = db[1], dbz = db[2];
 #pragma omp simd
-    for (int j = 0; j < n; ++j) {
+    for (int j = 0; j < lanes; ++j) {
         const float k = static_cast<float>(k0 + j);
         const float z = z0 + dz * k;
-        const bool nearer = z > d[j];
+        const bool nearer = (j < n) & (z > d[j]);
         d[j] = nearer ? z : d[j];
         v[j] = nearer ? id : v[j];
         bx[j] = nearer ? b0x + dbx * k : bx[j];

@@ -1560,8 +1560,11 @@ int choose_tile_size(const FastOptions& fast, int width, int height, int threads
 }
 // [fast_tiles]
 
-/// Spans at least this long take depth_test_span().
-constexpr int long_span = 8;
+/// Spans at least this long take depth_test_span(); a single pixel is tested on its own, and
+/// sets up the weight planes only if it wins. Measured from 1 to 8 (one thread; the 3.7k,
+/// 69k and 1.1M bunnies, 400 × 400 to 3840 × 2160): every span (1) was 3–4 % slower on the
+/// dense meshes, 8 up to 7 % slower on the 3.7k bunny; 2 was best or within noise on each.
+constexpr int vector_span = 2;
 
 /// Clears what a span [xs, xe) of a row reaches beyond the row's cleared columns [lo, hi):
 /// its depth to "nothing drawn", its visibility to none.
@@ -1623,12 +1626,15 @@ void raster_tile(const FastFrameData& F, const TileView& T, RowScratch& s, bool 
                 // scan_triangle(): the depth at the span's first centre in double, then float steps.
                 const double ry = y + 0.5 - p0.y, rx = xs + 0.5 - p0.x;
                 const float z0 = static_cast<float>(t.z.at(rx, ry));
-                if (!forward && lb - la >= long_span) {
-                    // A long span: the depth test and the weights in one vector loop.
+                if (!forward && lb - la >= vector_span) {
+                    // The depth test and the weights in one vector loop, over whole vectors
+                    // where the buffers allow (the lanes past the span leave them as they are).
                     if (!have_planes) w = planes_of(t, chunk, F.bits, F.perspective), have_planes = true;
                     const glm::vec3 b0 = w.at(rx, ry);
-                    depth_test_span(d + la, v + la, bxs + la, bys + la, bzs + la, lb - la, k0, z0, t.zdx_f, id, b0,
-                                    w.bdx);
+                    const int count = lb - la, whole = (count + run_padding - 1) / run_padding * run_padding;
+                    const int lanes = F.kept ? std::min(whole, T.w - la) : whole;
+                    depth_test_span(d + la, v + la, bxs + la, bys + la, bzs + la, count, lanes, k0, z0, t.zdx_f, id,
+                                    b0, w.bdx);
                     return;
                 }
                 int first = lb;  // the first pixel the span wins
