@@ -382,16 +382,32 @@ void depth_test_span(float* __restrict d, std::int32_t* __restrict v, float* __r
     }
 }
 
-/// The first `n` colours of a row's arrays as to_8bit() quantises them, into its bytes.
+/// The first `n` colours of a batch as to_8bit() quantises them, into its 8-bit pixels.
 void colour_bytes(int n, RowScratch& s) {
     const float* __restrict cr = s.cr.data();
     const float* __restrict cg = s.cg.data();
     const float* __restrict cb = s.cb.data();
-    std::uint8_t* __restrict r8 = s.r8.data();
-    std::uint8_t* __restrict g8 = s.g8.data();
-    std::uint8_t* __restrict b8 = s.b8.data();
+    std::uint8_t* __restrict out = &s.rgb8.data()->r;
 #pragma GCC ivdep
-    for (int i = 0; i < n; ++i) r8[i] = to_8bit(cr[i]), g8[i] = to_8bit(cg[i]), b8[i] = to_8bit(cb[i]);
+    for (int i = 0; i < n; ++i) {
+        out[3 * i] = to_8bit(cr[i]);
+        out[3 * i + 1] = to_8bit(cg[i]);
+        out[3 * i + 2] = to_8bit(cb[i]);
+    }
+}
+
+/// The first and one past the last of the first `n` pixels of a batch that are flagged for
+/// replay(), or an empty range: a vector loop's reductions, not a scan a pixel at a time.
+std::pair<int, int> flagged_range(int n, const RowScratch& s) {
+    const float* __restrict flag = s.flag.data();
+    int first = n, last = -1;
+#pragma omp simd reduction(min : first) reduction(max : last)
+    for (int i = 0; i < n; ++i) {
+        const bool flagged = flag[i] > 0.0f;
+        first = std::min(first, flagged ? i : n);
+        last = std::max(last, flagged ? i : -1);
+    }
+    return {first, last + 1};
 }
 
 /// Writes a finished tile to the output, once: its colours (unless shading wrote them there) (quantised by the course's

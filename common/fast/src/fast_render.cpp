@@ -202,7 +202,7 @@ struct RowScratch {
     std::vector<float> ox, oy, oz, cr, cg, cb;
     std::vector<float> view, flag;  ///< 0 or 1: floats, so every mask of the loop is a float compare's
     std::vector<float> want, power;  ///< replay: 0 or 1 where a light's highlight is added, and its power there
-    std::vector<std::uint8_t> r8, g8, b8;  ///< the colours as to_8bit() quantises them
+    std::vector<Rgb8> rgb8;  ///< the colours as to_8bit() quantises them
     std::vector<float> ndl, cs;  ///< per light, `capacity` floats each
     /// The tile's depth, colour, and (unless the frame keeps them for reshade()) its
     /// visibility, weights and reached columns per row.
@@ -228,7 +228,7 @@ struct RowScratch {
             const auto size = static_cast<std::size_t>(capacity);
             for (auto* v : {&at, &to, &id, &sub_at, &sub_to, &sub_id}) v->resize(size);
             for (auto* v : {&view, &flag, &want, &power}) v->resize(size);
-            for (auto* v : {&r8, &g8, &b8}) v->resize(size);
+            rgb8.resize(size);
             for (auto* v : {&px, &py, &pz, &nx, &ny, &nz, &ar, &ag, &ab, &ox, &oy, &oz, &cr, &cg, &cb})
                 v->resize(size);
             light_capacity = 0;
@@ -851,6 +851,10 @@ template <class... A>
 void colour_bytes(A&&... a) {
     MOTOR_ON_PATH(colour_bytes(std::forward<A>(a)...))
 }
+template <class... A>
+std::pair<int, int> flagged_range(A&&... a) {
+    MOTOR_ON_PATH(flagged_range(std::forward<A>(a)...))
+}
 #undef MOTOR_ON_PATH
 // [fast_vector_paths]
 
@@ -1131,10 +1135,8 @@ PhongKernel phong_kernel(const ShadingContext& c, bool skip) {
 /// colours clamped.
 template <class Math>
 void replay(const PhongKernel& K, int n, bool textured, RowScratch& s, long long& powf_calls) {
-    int begin = 0, end = n;
-    while (begin < end && !(s.flag[static_cast<std::size_t>(begin)] > 0.0f)) ++begin;
-    while (end > begin && !(s.flag[static_cast<std::size_t>(end - 1)] > 0.0f)) --end;
-    if (begin == end) return;
+    const auto [begin, end] = flagged_range(n, s);
+    if (begin >= end) return;
     textured ? replay_ambient<true>(K, begin, end, s) : replay_ambient<false>(K, begin, end, s);
     const std::size_t stride = static_cast<std::size_t>(s.capacity);
     for (int l = 0; l < static_cast<int>(K.lights.size()); ++l) {
@@ -1265,10 +1267,15 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, const TileView& T
         // The last pass left the colours clamped; the flagged pixels' are made again.
         replay<Math>(K, n, textured_object, s, powf_calls);
         if (T.rgb) {
+            // As bytes, then copied out a stretch of neighbouring pixels at a time.
             colour_bytes(n, s);
-            for (int i = 0; i < n; ++i) {
-                const auto j = static_cast<std::size_t>(i);
-                T.rgb[to[i]] = {s.r8[j], s.g8[j], s.b8[j]};
+            const Rgb8* bytes = s.rgb8.data();
+            for (int i = 0; i < n;) {
+                int end = i + 1;
+                while (end < n && to[end] == to[end - 1] + 1) ++end;
+                std::memcpy(static_cast<void*>(T.rgb + to[i]), bytes + i,
+                            static_cast<std::size_t>(end - i) * sizeof(Rgb8));
+                i = end;
             }
         } else {
             for (int i = 0; i < n; ++i) {
