@@ -57,6 +57,27 @@ TEST(FastMath, Log2AndExp2WithinTheirPolynomialsError) {
     EXPECT_LT(worst_exp, 4.0e-6);
 }
 
+// The fast renderer's highlight test (fast_render.cpp, highlight_may_matter()) skips a
+// specular term only where approx_log2(cos) raised by 2^-11 is still below the bound it needs;
+// that is safe only if approx_log2 is never more than that below log2. Its error depends on
+// the mantissa alone (the exponent is taken exactly), so every mantissa of one octave is
+// checked, and every subnormal, whose exponent field is 0.
+TEST(FastMath, Log2NeverFallsBelowLog2ByMoreThanItsBoundOnAnyMantissa) {
+    double worst_below = 0;
+    std::uint32_t worst_bits = 0;
+    for (std::uint32_t mantissa = 0; mantissa < (1u << 23); ++mantissa) {
+        for (const std::uint32_t exponent : {0u, 127u}) {  // the subnormals, then [1, 2)
+            const std::uint32_t bits = (exponent << 23) | mantissa;
+            if (bits == 0) continue;
+            const float x = std::bit_cast<float>(bits);
+            const double below = std::log2(static_cast<double>(x)) - approx_log2(x);
+            if (below > worst_below) worst_below = below, worst_bits = bits;
+        }
+    }
+    EXPECT_LT(worst_below, 1.2e-4) << "approx_log2 falls " << worst_below << " below log2 at the float with bits 0x"
+                                   << std::hex << worst_bits << "; the fast renderer's highlight test allows 2^-11";
+}
+
 TEST(FastMath, PowErrorOfTheHighlightStaysNearOneLevelForBothMaterials) {
     // The highlight is ks·x^ρ with ks ≤ 0.78: its error in levels of 255.
     for (const float shininess : {32.0f, 89.6f}) {

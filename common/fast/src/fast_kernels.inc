@@ -174,16 +174,17 @@ void phong_pass(const PhongKernel& K, int l0, int n, RowScratch& s) {
     // Locals, not the kernel's members: the vectoriser then keeps them in registers.
     float position[NLa][3], radiance[NLa][3], off[NLa][3];
     float has_spec[NLa];
-    const float* thr[NLa];
+    float bias[NLa];
     for (int l = 0; l < NL; ++l) {
         const LightTerms& L = K.lights[static_cast<std::size_t>(l0 + l)];
         for (int c = 0; c < 3; ++c)
             position[l][c] = L.light.position[c], radiance[l][c] = L.light.radiance[c], off[l][c] = L.off[c];
         has_spec[l] = L.has_spec ? 1.0f : 0.0f;
-        thr[l] = L.thr.data();
+        bias[l] = L.bias;
     }
     const Material material = K.material;
     const glm::vec3 ambient_light = K.ambient_light;
+    const float rho = material.shininess;
     // `GCC ivdep`, not `omp simd`: no iteration depends on another, and the course's terms
     // take their vectors by reference, which `omp simd` would keep in memory, a copy a lane.
 #pragma GCC ivdep
@@ -221,7 +222,7 @@ void phong_pass(const PhongKernel& K, int l0, int n, RowScratch& s) {
             // The flag as float arithmetic: GCC does not vectorise this loop when the bools
             // of several compares are combined into one mask.
             const float matters =
-                cosine >= highlight_threshold(thr[l], off[l][0], off[l][1], off[l][2], cr, cg, cb) ? 1.0f : 0.0f;
+                highlight_may_matter(bias[l], rho, off[l][0], off[l][1], off[l][2], cr, cg, cb, cosine);
             const float highlight = (lit ? 1.0f : 0.0f) * view * (cosine > 0.0f ? 1.0f : 0.0f) * has_spec[l];
             flag = std::max(flag, matters * highlight);
             // [fast_specular_flag]
@@ -284,7 +285,7 @@ void replay_diffuse(const PhongKernel& K, int l, int begin, int end, RowScratch&
     const Material material = K.material;
     const glm::vec3 radiance = L.light.radiance, off = L.off;
     const float has_spec = L.has_spec ? 1.0f : 0.0f;
-    const float* thr = L.thr.data();
+    const float bias = L.bias, rho = material.shininess;
 #pragma GCC ivdep
     for (int i = begin; i < end; ++i) {
         const glm::vec3 albedo(Tex ? ar[i] : 1.0f, Tex ? ag[i] : 1.0f, Tex ? ab[i] : 1.0f);
@@ -295,7 +296,7 @@ void replay_diffuse(const PhongKernel& K, int l, int begin, int end, RowScratch&
         r = lit ? r + diffuse.x : r, g = lit ? g + diffuse.y : g, b = lit ? b + diffuse.z : b;
         cr[i] = r, cg[i] = g, cb[i] = b;
         const float cosine = cs[i];
-        const float matters = cosine >= highlight_threshold(thr, off.x, off.y, off.z, r, g, b) ? 1.0f : 0.0f;
+        const float matters = highlight_may_matter(bias, rho, off.x, off.y, off.z, r, g, b, cosine);
         want[i] = flag[i] * (lit ? 1.0f : 0.0f) * view[i] * has_spec * (cosine > 0.0f ? 1.0f : 0.0f) * matters;
     }
 }

@@ -149,9 +149,9 @@ struct LightTerms {
     LightInCamera light;    ///< camera-space position, radiance
     glm::vec3 off{0.0f};    ///< +∞ on channels its highlight cannot reach (κ_E·L = 0): left out of the ulp test
     int has_spec = 0;       ///< the specular term can be non-zero
-    /// Per exponent field e of the smallest colour channel it adds to: cosines below
-    /// thr[e] give a specular term below half an ulp of that colour, which changes nothing.
-    std::array<float, 256> thr{};
+    /// highlight_bias(): where ρ·log₂(cos) < e + bias, e the exponent field of the smallest
+    /// colour channel it adds to, the term is below half an ulp of it and changes nothing.
+    float bias = -std::numeric_limits<float>::infinity();
 };
 
 /// The constants of the vectorised Phong loop for one object.
@@ -740,15 +740,24 @@ inline glm::vec3 corner(const float* xyz, int k) { return {xyz[3 * k], xyz[3 * k
 
 // ---- the vector paths ------------------------------------------------------------------------
 
-/// The cosine below which a light's highlight cannot change the colour (r, g, b): its
-/// threshold `thr` (LightTerms::thr) for the exponent of the smallest channel the highlight
-/// adds to (`off` +∞ on the channels it leaves alone). Written for the vector loops: float
-/// selects and a table read, which GCC vectorises.
-inline float highlight_threshold(const float* thr, float off_r, float off_g, float off_b, float r, float g, float b) {
+/// How far the highlight's test raises approx_log2() (fast_math.hpp) to keep it above log₂:
+/// more than its error (below 1.2·10⁻⁴, checked over every mantissa by the suite) and the
+/// rounding of the test's own float arithmetic.
+constexpr float log2_slack = 1.0f / 2048.0f;
+
+/// 1 where a light's highlight may change the colour (r, g, b), 0 where it certainly cannot:
+/// highlight_bias()'s test on the smallest channel the highlight adds to (`off` +∞ on the
+/// channels it leaves alone), with `rho` = ρ. An infinite or NaN colour (exponent field 255)
+/// is always flagged, and so is every pixel where any value of the test is NaN. Float
+/// arithmetic and selects only, so that every vector path vectorises it.
+inline float highlight_may_matter(float bias, float rho, float off_r, float off_g, float off_b, float r, float g,
+                                  float b, float cosine) {
     const float mr = r + off_r, mg = g + off_g, mb = b + off_b;
     float m = mg < mr ? mg : mr;
     m = mb < m ? mb : m;
-    return thr[(std::bit_cast<std::uint32_t>(m) >> 23) & 255u];
+    const float e = static_cast<float>((std::bit_cast<std::uint32_t>(m) >> 23) & 255u);
+    const float limit = e < 254.5f ? e + bias : -std::numeric_limits<float>::infinity();
+    return rho * (approx_log2(cosine) + log2_slack) < limit ? 0.0f : 1.0f;
 }
 
 /// The `Math` of specular_term() for a power taken before: its "cosine" is cos^ρ itself
@@ -1086,23 +1095,28 @@ inline glm::vec3 stored_weights(const TileView& T, std::size_t at, bool perspect
     return perspective ? b / (b.x + b.y + b.z) : b;
 }
 
-/// Half an ulp of a colour channel whose exponent field is `e`, over which a positive term
-/// changes nothing: the cosine below which κ_E·L·cos^ρ (powf's error and the product's
-/// rounding allowed for, 2^-20) stays under it.
+/// The highlight's skip, computed rather than looked up. Adding a positive term smaller than
+/// half an ulp of a float leaves it as it is; half an ulp of a channel whose exponent field
+/// is e is 2^(e−151) (e = 0, the subnormals, included: it is smaller there). The term
+/// κ_E·L·cos^ρ, with powf()'s error and the product's rounding allowed for (a factor
+/// 1 + 2^−20), stays below that where κ_max·(1 + 2^−20)·cos^ρ < 2^(e−151), that is where
+///     ρ·log₂(cos) < e + bias,   bias = −151 − log₂(κ_max·(1 + 2^−20)),
+/// κ_max the largest channel of κ_E·L. The bias, rounded down; −∞ (no term is left out)
+/// where the test does not hold: no positive finite κ_max, or ρ below 1 or not finite (the
+/// slack of highlight_may_matter() covers its float rounding from ρ = 1 up).
 // [fast_negligible_cosine]
-float negligible_cosine(double ks_max, double rho, int e) {
-    if (e >= 255 || !(ks_max > 0.0) || !std::isfinite(ks_max) || !(rho > 0.0) || !std::isfinite(rho)) return 0.0f;
-    const double half_ulp = std::ldexp(1.0, e - 151);
-    const double t = std::pow(half_ulp / (ks_max * (1.0 + std::ldexp(1.0, -20))), 1.0 / rho) * (1.0 - 1e-9);
-    if (!(t > 0.0)) return 0.0f;
-    float f = static_cast<float>(std::min(t, 4.0));
-    if (static_cast<double>(f) > t) f = std::nextafter(f, 0.0f);
+float highlight_bias(double ks_max, double rho) {
+    constexpr float never = -std::numeric_limits<float>::infinity();
+    if (!(ks_max > 0.0) || !std::isfinite(ks_max) || !(rho >= 1.0) || !std::isfinite(rho)) return never;
+    const double bias = -151.0 - std::log2(ks_max * (1.0 + std::ldexp(1.0, -20)));
+    float f = static_cast<float>(bias);
+    if (static_cast<double>(f) > bias) f = std::nextafter(f, never);
     return f;
 }
 // [fast_negligible_cosine]
 
 /// The kernel of an object. `skip` false: no specular term is left out (every highlight is
-/// flagged for replay()), for powers other than std::pow, which negligible_cosine() assumes.
+/// flagged for replay()), for powers other than std::pow, whose error highlight_bias() allows for.
 PhongKernel phong_kernel(const ShadingContext& c, bool skip) {
     PhongKernel k;
     k.material = c.material;
@@ -1121,7 +1135,7 @@ PhongKernel phong_kernel(const ShadingContext& c, bool skip) {
         }
         // The term is exactly zero only when every κ_E·L is zero and cos^ρ stays finite.
         t.has_spec = !(ks_max == 0.0 && rho > 0.0 && rho < 1e6);
-        for (int e = 0; e < 256; ++e) t.thr[static_cast<std::size_t>(e)] = skip ? negligible_cosine(ks_max, rho, e) : 0.0f;
+        if (skip) t.bias = highlight_bias(ks_max, rho);
         k.lights.push_back(t);
     }
     return k;
