@@ -1054,16 +1054,14 @@ inline void for_each_span(const DrawnTri& t, const Chunk& chunk, int bits, int y
     const std::int64_t* ga = edges.ga;
     const std::int64_t* gb = edges.gb;
     if (columns <= 8) {
+        // A narrow box: each centre of the row tested, into a bit a column, without a branch.
         for (int y = ya; y < yb; ++y) {
-            int first = -1, last = -1;
+            std::uint32_t inside = 0;
             for (int k = 0; k < columns; ++k) {
                 const std::int64_t in = (g[0] + k * ga[0]) | (g[1] + k * ga[1]) | (g[2] + k * ga[2]);
-                if (in >= 0) {
-                    if (first < 0) first = k;
-                    last = k;
-                }
+                inside |= static_cast<std::uint32_t>(in >= 0) << k;
             }
-            if (first >= 0) span(y, t.c0 + first, t.c0 + last + 1);
+            if (inside != 0) span(y, t.c0 + std::countr_zero(inside), t.c0 + 32 - std::countl_zero(inside));
             g[0] += gb[0], g[1] += gb[1], g[2] += gb[2];
         }
         return;
