@@ -142,13 +142,13 @@ void small_box_masks(const ObjectFrame::ScreenPoint* __restrict screen, int coun
     }
 }
 
-/// The vectorised Phong lights [l0, l0 + NL) over `n` pixels of a row in structure of
-/// arrays: illumination() (shading.hpp) built from its own terms, on vectors of the row's
+/// The vectorised Phong lights [l0, l0 + NL) over `n` pixels of a batch in structure of
+/// arrays: illumination() (shading.hpp) built from its own terms, on vectors of the batch's
 /// pixels — except the specular terms, which it leaves out where they are provably below
 /// half an ulp of the colour; a pixel where one may not be is flagged for replay(), which
 /// adds them.
 template <int NL, bool Blinn, bool Tex, bool First, bool Last>
-void phong_pass(const PhongKernel& K, int l0, int n, RowScratch& s) {
+void phong_pass(const PhongKernel& K, int l0, int n, TileScratch& s) {
     const float* __restrict px = s.px.data();
     const float* __restrict py = s.py.data();
     const float* __restrict pz = s.pz.data();
@@ -244,10 +244,10 @@ void phong_pass(const PhongKernel& K, int l0, int n, RowScratch& s) {
     }
 }
 
-/// replay()'s start for pixels [begin, end) of a row: the ambient term, as illumination()
+/// replay()'s start for pixels [begin, end) of a batch: the ambient term, as illumination()
 /// starts its sum.
 template <bool Tex>
-void replay_ambient(const PhongKernel& K, int begin, int end, RowScratch& s) {
+void replay_ambient(const PhongKernel& K, int begin, int end, TileScratch& s) {
     const float* __restrict ar = s.ar.data();
     const float* __restrict ag = s.ag.data();
     const float* __restrict ab = s.ab.data();
@@ -268,7 +268,7 @@ void replay_ambient(const PhongKernel& K, int begin, int end, RowScratch& s) {
 /// n·l > 0, and `want` set to 1 where a flagged pixel's highlight may change the sum so far
 /// (specular_negligible() on the colour as it now is), 0 elsewhere.
 template <bool Tex>
-void replay_diffuse(const PhongKernel& K, int l, int begin, int end, RowScratch& s) {
+void replay_diffuse(const PhongKernel& K, int l, int begin, int end, TileScratch& s) {
     const float* __restrict ar = s.ar.data();
     const float* __restrict ag = s.ag.data();
     const float* __restrict ab = s.ab.data();
@@ -303,7 +303,7 @@ void replay_diffuse(const PhongKernel& K, int l, int begin, int end, RowScratch&
 
 /// replay()'s second half of light `l`: its specular term added where `want` is set, from
 /// the power `power` holds there (specular_term() with the power taken before).
-void replay_specular(const PhongKernel& K, int l, int begin, int end, RowScratch& s) {
+void replay_specular(const PhongKernel& K, int l, int begin, int end, TileScratch& s) {
     float* __restrict cr = s.cr.data();
     float* __restrict cg = s.cg.data();
     float* __restrict cb = s.cb.data();
@@ -322,7 +322,7 @@ void replay_specular(const PhongKernel& K, int l, int begin, int end, RowScratch
 }
 
 /// The colours of pixels [begin, end) as glm::clamp(c, 0, 1) leaves them.
-void clamp_colours(int begin, int end, RowScratch& s) {
+void clamp_colours(int begin, int end, TileScratch& s) {
     float* __restrict cr = s.cr.data();
     float* __restrict cg = s.cg.data();
     float* __restrict cb = s.cb.data();
@@ -334,14 +334,14 @@ void clamp_colours(int begin, int end, RowScratch& s) {
     }
 }
 
-/// Phong shading's inputs at `count` consecutive pixels of one run (one triangle), from
-/// the weights the scan stored there (`B*`: the run's first pixel in the frame's arrays):
-/// the perspective divide, then position and normal interpolated (interpolate()), into the
-/// row's arrays from `at`.
+/// Phong shading's inputs at `count` consecutive pixels from a run's first (one triangle;
+/// the run rounded up to whole vectors, run_padding), from the weights the scan stored there
+/// (`B*`: the run's first pixel in the weight arrays): the perspective divide, then position
+/// and normal interpolated (interpolate()), into the batch's arrays from `at`.
 template <bool Perspective>
 void interpolate_run(const float* __restrict P, const float* __restrict N,
                                          const float* __restrict Bx, const float* __restrict By,
-                                         const float* __restrict Bz, int count, RowScratch& s, int at) {
+                                         const float* __restrict Bz, int count, TileScratch& s, int at) {
     float* __restrict px = s.px.data() + at;
     float* __restrict py = s.py.data() + at;
     float* __restrict pz = s.pz.data() + at;
@@ -384,7 +384,7 @@ void depth_test_span(float* __restrict d, std::int32_t* __restrict v, float* __r
 }
 
 /// The first `n` colours of a batch as to_8bit() quantises them, into its 8-bit pixels.
-void colour_bytes(int n, RowScratch& s) {
+void colour_bytes(int n, TileScratch& s) {
     const float* __restrict cr = s.cr.data();
     const float* __restrict cg = s.cg.data();
     const float* __restrict cb = s.cb.data();
@@ -399,7 +399,7 @@ void colour_bytes(int n, RowScratch& s) {
 
 /// The first and one past the last of the first `n` pixels of a batch that are flagged for
 /// replay(), or an empty range: a vector loop's reductions, not a scan a pixel at a time.
-std::pair<int, int> flagged_range(int n, const RowScratch& s) {
+std::pair<int, int> flagged_range(int n, const TileScratch& s) {
     const float* __restrict flag = s.flag.data();
     int first = n, last = -1;
 #pragma omp simd reduction(min : first) reduction(max : last)

@@ -173,7 +173,7 @@ struct ShadeObject {
 /// Lanes a vector loop over a run may compute past the run's end (the widest vector path's
 /// width): the run loops round their count up to it, so that a short run takes the vector
 /// loop too instead of a scalar remainder. What they compute past the end is written where
-/// the next run (or nothing) overwrites it, and read from the row's next pixels, so every
+/// the next run (or nothing) overwrites it, and read from the next pixels, so every
 /// buffer they touch has this many more floats.
 constexpr int run_padding = 16;
 
@@ -190,9 +190,9 @@ constexpr int shade_batch = 512;
 constexpr int run_shortest = 4;
 
 /// One thread's scratch: the buffers of the tile it is drawing (sized to stay in its core's
-/// L2 cache), and for one row of it the covered pixels and the structure-of-arrays values of
-/// the shading loop.
-struct RowScratch {
+/// L2 cache), and for a batch of its covered pixels their places and the structure-of-arrays
+/// values of the shading loops.
+struct TileScratch {
     /// A batch of covered pixels to shade: where each one's weights are (`at`, in the tile's
     /// weight arrays), where its colour goes (`to`, TileView::put()), its drawn triangle;
     /// and the same for the pixels of one object of them.
@@ -257,7 +257,7 @@ struct FastFrameData {
     bool kept = false;  ///< the frame's visibility and weights were kept (FastOptions::keep_visibility)
     std::vector<ObjectFrame> objects;
     std::vector<Chunk> chunks;
-    /// Per pixel (kept frames only; otherwise the tile's own, in RowScratch): the drawn
+    /// Per pixel (kept frames only; otherwise the tile's own, in TileScratch): the drawn
     /// triangle it shows — its chunk in the high bits, its place in that chunk's bin of the
     /// pixel's tile below — or −1; valid in [row_lo, row_hi) of its row of its tile only,
     /// which is all that is cleared (as spans reach out), so that background costs nothing.
@@ -269,7 +269,7 @@ struct FastFrameData {
     /// Per row and tile column (row · tiles_x + tile column): the tile's columns, counted
     /// from its left edge, that any span reached.
     std::vector<std::int32_t> row_lo, row_hi;
-    std::vector<RowScratch> scratch;    ///< per thread
+    std::vector<TileScratch> scratch;    ///< per thread
     std::vector<long long> tile_pixels, tile_fragments, tile_shaded, tile_powf;
     std::vector<double> tile_raster_ms, tile_shade_ms, tile_resolve_ms;  ///< per tile: thread time in each stage
     FastCounts counts;
@@ -681,9 +681,6 @@ struct ClassifiedBlock {
     const std::int32_t mask = in00 + (in10 & wide) * 2 + (in01 & tall) * (wide ? 4 : 2) + (in11 & wide & tall) * 8;
     return small ? mask : -1;
 }
-
-/// One row of a tile as shading reads and writes it, indexed by the column in the tile: the
-/// weights the scan stored, and the colours.
 
 /// A tile being drawn: its pixels [x0, x0 + w) × [y0, y0 + h) and its buffers. Depth and
 /// colour are the thread's own (row j, column i at j·w + i); the visibility, the weights and
@@ -1139,14 +1136,14 @@ PhongKernel phong_kernel(const ShadingContext& c, bool skip) {
     return k;
 }
 
-/// illumination()'s sum again for the flagged pixels of a row (those between the first and
+/// illumination()'s sum again for the flagged pixels of a batch (those between the first and
 /// the last flagged, where the others come out as they were), from their stored dot products
 /// and their own terms, with every specular term that can change the sum: a light at a time,
 /// its diffuse term and the test in one vector loop, Math's power in scalar code where the
 /// test says the term matters, and the terms added in another vector loop. Leaves the
 /// colours clamped.
 template <class Math>
-void replay(const PhongKernel& K, int n, bool textured, RowScratch& s, long long& powf_calls) {
+void replay(const PhongKernel& K, int n, bool textured, TileScratch& s, long long& powf_calls) {
     const auto [begin, end] = flagged_range(n, s);
     if (begin >= end) return;
     textured ? replay_ambient<true>(K, begin, end, s) : replay_ambient<false>(K, begin, end, s);
@@ -1169,7 +1166,7 @@ void replay(const PhongKernel& K, int n, bool textured, RowScratch& s, long long
 
 // [fast_specialise]
 template <bool Blinn, bool Tex>
-void phong_lights(const PhongKernel& K, int n, RowScratch& s) {
+void phong_lights(const PhongKernel& K, int n, TileScratch& s) {
     const int count = static_cast<int>(K.lights.size());
     if (count == 0) return phong_pass<0, Blinn, Tex, true, true>(K, 0, n, s);
     if (count == 1) return phong_pass<1, Blinn, Tex, true, true>(K, 0, n, s);
@@ -1199,7 +1196,7 @@ struct ShadeJob {
 /// corners; their weights are the ones the scan stored.
 template <ShadingMode Mode, bool Vector, class Math>
 void shade_list_as(const ShadeJob& job, const ShadeObject& so, const TileView& T, int n, const std::int32_t* at,
-                   const std::int32_t* to, const std::int32_t* ids, RowScratch& s, long long& powf_calls) {
+                   const std::int32_t* to, const std::int32_t* ids, TileScratch& s, long long& powf_calls) {
     const int tile = T.tile;
     const FastFrameData& F = *job.frame;
     const bool textured_object = so.texture != nullptr;
@@ -1299,7 +1296,7 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, const TileView& T
 }
 
 void shade_list(const ShadeJob& job, const ShadeObject& so, const TileView& T, int n, const std::int32_t* at,
-                const std::int32_t* to, const std::int32_t* ids, RowScratch& s, long long& powf_calls) {
+                const std::int32_t* to, const std::int32_t* ids, TileScratch& s, long long& powf_calls) {
     // Flat and Gouraud light before the pixels (with the frame's Math there). The vector
     // loop takes exact square roots only; with fast ones Phong is illumination<FastMath>()
     // per pixel.
@@ -1360,7 +1357,7 @@ void fill_rgb(Rgb8* out, int n, Rgb8 c) {
 
 /// The buffers of `tile`: the thread's scratch, or the frame's own where it keeps them; with
 /// `direct`, the 8-bit output's own pixels for its colours.
-TileView tile_view(FastFrameData& F, RowScratch& s, int tile, Rgb8* direct = nullptr) {
+TileView tile_view(FastFrameData& F, TileScratch& s, int tile, Rgb8* direct = nullptr) {
     TileView v;
     v.tile = tile;
     const int tx = tile % F.tiles_x, ty = tile / F.tiles_x;
@@ -1390,7 +1387,7 @@ TileView tile_view(FastFrameData& F, RowScratch& s, int tile, Rgb8* direct = nul
 
 /// Shades a batch of a tile's covered pixels (the lists of `s`), an object at a time.
 void shade_batch_of(const ShadeJob& job, const std::vector<ShadeObject>& objects, const TileView& T, int n,
-                    RowScratch& s, long long& powf_calls) {
+                    TileScratch& s, long long& powf_calls) {
     if (n == 0) return;
     if (objects.size() == 1) {
         shade_list(job, objects[0], T, n, s.at.data(), s.to.data(), s.id.data(), s, powf_calls);
@@ -1413,7 +1410,7 @@ void shade_batch_of(const ShadeJob& job, const std::vector<ShadeObject>& objects
 /// Shades the covered pixels of a tile from its visibility buffer, in batches of about
 /// shade_batch pixels gathered row by row; the rest get the background.
 void shade_tile(const ShadeJob& job, const std::vector<ShadeObject>& objects, const TileView& T,
-                const FrameOutput& output, RowScratch& s, long long& covered, long long& powf_calls) {
+                const FrameOutput& output, TileScratch& s, long long& covered, long long& powf_calls) {
     int n = 0;
     for (int j = 0; j < T.h; ++j) {
         const std::int32_t* vis = T.vis + static_cast<std::size_t>(j) * T.stride;
@@ -1566,9 +1563,9 @@ void split_by_thread_time(double wall_ms, const std::vector<double>& raster, con
 
 // [fast_tiles]
 /// The side of a tile: FastOptions::tile_size, or the size measured best on this project's
-/// machine (docs/making_it_fast.md, section 5): 128, whose buffers (depth, visibility,
-/// weights, colour: 32 bytes a pixel, 512 KiB) stay in the core's 1 MiB L2 cache while the
-/// tile is scanned, shaded and written out; 64 where 128 would leave fewer than eight tiles
+/// machine (docs/making_it_fast.md, section 5): 128, whose buffers (depth, visibility and
+/// weights: 20 bytes a pixel, 320 KiB; 12 more for float colours when a Framebuffer is drawn)
+/// stay in the core's 1 MiB L2 cache while the tile is scanned, shaded and written out; 64 where 128 would leave fewer than eight tiles
 /// a thread, too few to keep every thread busy.
 int choose_tile_size(const FastOptions& fast, int width, int height, int threads) {
     if (fast.tile_size > 0) return fast.tile_size;
@@ -1612,7 +1609,7 @@ inline void clear_reached(float* d, std::int32_t* v, std::int32_t& lo, std::int3
 /// passes the depth test at once. A span is cut to the tile's columns, its steps still
 /// counted from its first centre, so each pixel gets the values scan_triangle() gives it.
 /// Only what spans reach is cleared, as they reach it.
-void raster_tile(const FastFrameData& F, const TileView& T, RowScratch& s, bool forward, const ShadeJob* job,
+void raster_tile(const FastFrameData& F, const TileView& T, TileScratch& s, bool forward, const ShadeJob* job,
                  const std::vector<ShadeObject>* objects, long long& fragments, long long& shaded,
                  long long& powf_calls) {
     const int y_begin = T.y0, y_end = T.y0 + T.h, x_begin = T.x0, x_end = T.x0 + T.w;
@@ -1731,7 +1728,7 @@ void shade_tiles(FastFrameData& F, const ShadeJob& job, const std::vector<ShadeO
     std::fill(F.tile_powf.begin(), F.tile_powf.end(), 0);
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
     for (int tile = 0; tile < F.tiles; ++tile) {
-        RowScratch& s = F.scratch[static_cast<std::size_t>(thread_index())];
+        TileScratch& s = F.scratch[static_cast<std::size_t>(thread_index())];
         const TileView T = tile_view(F, s, tile, out.rgb);
         const auto k = static_cast<std::size_t>(tile);
         shade_tile(job, objects, T, out, s, F.tile_pixels[k], F.tile_powf[k]);
@@ -1786,7 +1783,7 @@ void size_frame(FastFrameData& F, const FastOptions& fast, int lights) {
         for (auto* v : {&F.bx, &F.by, &F.bz}) std::vector<float>().swap(*v);
     }
     F.scratch.resize(static_cast<std::size_t>(F.threads));
-    for (RowScratch& s : F.scratch) s.reserve(F.tile_size, lights);
+    for (TileScratch& s : F.scratch) s.reserve(F.tile_size, lights);
     const auto tiles = static_cast<std::size_t>(F.tiles);
     for (auto* v : {&F.tile_pixels, &F.tile_fragments, &F.tile_shaded, &F.tile_powf}) v->assign(tiles, 0);
     for (auto* v : {&F.tile_raster_ms, &F.tile_shade_ms, &F.tile_resolve_ms}) v->assign(tiles, 0.0);
@@ -1932,7 +1929,7 @@ RenderStats draw_fast(const FastScene& prepared, int camera, const RenderOptions
     const bool forward = !fast.visibility_buffer;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
     for (int tile = 0; tile < F.tiles; ++tile) {
-        RowScratch& s = F.scratch[static_cast<std::size_t>(thread_index())];
+        TileScratch& s = F.scratch[static_cast<std::size_t>(thread_index())];
         const TileView T = tile_view(F, s, tile, forward ? nullptr : out.rgb);
         const auto k = static_cast<std::size_t>(tile);
         Stopwatch part;
@@ -2021,7 +2018,7 @@ RenderStats reshade_into(const FastScene& prepared, FastFrame& frame, Target& ta
     const Stopwatch total;
     const int threads = thread_count(fast);
     if (static_cast<int>(F.scratch.size()) < threads) F.scratch.resize(static_cast<std::size_t>(threads));
-    for (RowScratch& s : F.scratch) s.reserve(F.tile_size, static_cast<int>(scene.lighting.lights.size()));
+    for (TileScratch& s : F.scratch) s.reserve(F.tile_size, static_cast<int>(scene.lighting.lights.size()));
     F.counts.powf_calls = 0;
     F.counts.vector_path = choose_vector_path(fast.vector_path);
     active_path.store(F.counts.vector_path, std::memory_order_relaxed);
