@@ -954,10 +954,18 @@ int keep_survivors(ClassifiedBlock& block, int n, Chunk& chunk) {
     chunk.stats.culled += scene + back;
     chunk.counts.culled_back += back;
     chunk.counts.culled_small += small;
+    // The survivors of 64 triangles as bits, then listed a set bit at a time: on a dense mesh
+    // most are culled, and a store a triangle waited on the count of the one before.
     int count = 0;
-    for (int i = 0; i < n; ++i) {
-        block.kept[static_cast<std::size_t>(count)] = i;
-        count += (classes[i] == survives) | (classes[i] == needs_slow_path);
+    for (int base = 0; base < n; base += 64) {
+        const int m = std::min(64, n - base);
+        std::uint64_t kept = 0;
+        for (int i = 0; i < m; ++i) {
+            const std::int32_t k = classes[base + i];
+            kept |= static_cast<std::uint64_t>((k == survives) | (k == needs_slow_path)) << i;
+        }
+        for (; kept != 0; kept &= kept - 1)
+            block.kept[static_cast<std::size_t>(count++)] = base + std::countr_zero(kept);
     }
     return count;
 }
