@@ -266,7 +266,7 @@ void replay_ambient(const PhongKernel& K, int begin, int end, TileScratch& s) {
 
 /// replay()'s first half of light `l` for pixels [begin, end): its diffuse term added where
 /// n·l > 0, and `want` set to 1 where a flagged pixel's highlight may change the sum so far
-/// (specular_negligible() on the colour as it now is), 0 elsewhere.
+/// (highlight_may_matter() on the colour as it now is), 0 elsewhere.
 template <bool Tex>
 void replay_diffuse(const PhongKernel& K, int l, int begin, int end, TileScratch& s) {
     const float* __restrict ar = s.ar.data();
