@@ -1576,7 +1576,8 @@ void split_by_thread_time(double wall_ms, const std::vector<double>& raster, con
 /// stay in the core's 1 MiB L2 cache while the tile is scanned, shaded and written out; 64 where 128 would leave fewer than eight tiles
 /// a thread, too few to keep every thread busy.
 int choose_tile_size(const FastOptions& fast, int width, int height, int threads) {
-    if (fast.tile_size > 0) return fast.tile_size;
+    // A tile larger than the image is the image: its buffers are not sized past it.
+    if (fast.tile_size > 0) return std::min(fast.tile_size, std::max(width, height));
     constexpr int measured_best = 128, smaller = 64;
     const long long tiles = static_cast<long long>((width + measured_best - 1) / measured_best) *
                             ((height + measured_best - 1) / measured_best);
