@@ -279,7 +279,8 @@ def pareto_panel(svg, rows, title, top):
           "RMSE against the reference (log)",
           title, yticks=yticks)
     xy = [(xaxis(r["ms"]), yaxis(max(r["rmse"], FLOOR))) for r in rows]
-    front = sorted((p, r) for p, r in zip(xy, rows) if r["kind"] == "front")
+    # By position only: two front points at the same pixel must not compare their rows.
+    front = sorted(((p, r) for p, r in zip(xy, rows) if r["kind"] == "front"), key=lambda pr: pr[0])
     svg.polyline([p for p, _ in front], FRONT, 2)
     for (x, y), r in zip(xy, rows):
         shape, colour, _ = KINDS[kind_of(r["variant"], r["kind"])]

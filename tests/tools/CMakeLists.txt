@@ -55,6 +55,10 @@ if(MOTOR_PYTHON3)
   # line redrawn on a terminal (about 3 s).
   add_test(NAME tools.progress COMMAND ${MOTOR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_progress.py)
   set_tests_properties(tools.progress PROPERTIES LABELS tools TIMEOUT 60)
+  # The benchmark's plots drawn from the recorded run, and with two Pareto points on one pixel
+  # (tools/plot_bench.py; about 2 s).
+  add_test(NAME tools.plot_bench COMMAND ${MOTOR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_bench.py)
+  set_tests_properties(tools.plot_bench PROPERTIES LABELS tools TIMEOUT 60)
   # What the grade summary makes of a failure (explanation first, one images folder, every
   # stub named), on the failing cases of support-print-test and on made-up outputs.
   add_test(NAME tools.grade_summary
