@@ -223,7 +223,7 @@ void phong_pass(const PhongKernel& K, int l0, int n, TileScratch& s) {
             // of several compares are combined into one mask.
             const float matters =
                 highlight_may_matter(bias[l], rho, off[l][0], off[l][1], off[l][2], cr, cg, cb, cosine);
-            const float highlight = (lit ? 1.0f : 0.0f) * view * (cosine > 0.0f ? 1.0f : 0.0f) * has_spec[l];
+            const float highlight = highlight_on(lit, view, cosine, has_spec[l]);
             flag = std::max(flag, matters * highlight);
             // [fast_specular_flag]
             ndl_[static_cast<std::size_t>(l0 + l) * stride + static_cast<std::size_t>(i)] = n_dot_l;
@@ -233,10 +233,7 @@ void phong_pass(const PhongKernel& K, int l0, int n, TileScratch& s) {
             snx[i] = nx, sny[i] = ny, snz[i] = nz;
             sox[i] = ox, soy[i] = oy, soz[i] = oz;
         } else {
-            // The colour as glm::clamp(c, 0, 1) leaves it: min(max(c, 0), 1), in glm's
-            // order of operands (a NaN stays a NaN).
-            cr = cr < 0.0f ? 0.0f : cr, cg = cg < 0.0f ? 0.0f : cg, cb = cb < 0.0f ? 0.0f : cb;
-            cr = 1.0f < cr ? 1.0f : cr, cg = 1.0f < cg ? 1.0f : cg, cb = 1.0f < cb ? 1.0f : cb;
+            cr = clamp_channel(cr), cg = clamp_channel(cg), cb = clamp_channel(cb);
         }
         view_[i] = view;
         cr_[i] = cr, cg_[i] = cg, cb_[i] = cb;
@@ -297,7 +294,7 @@ void replay_diffuse(const PhongKernel& K, int l, int begin, int end, TileScratch
         cr[i] = r, cg[i] = g, cb[i] = b;
         const float cosine = cs[i];
         const float matters = highlight_may_matter(bias, rho, off.x, off.y, off.z, r, g, b, cosine);
-        want[i] = flag[i] * (lit ? 1.0f : 0.0f) * view[i] * has_spec * (cosine > 0.0f ? 1.0f : 0.0f) * matters;
+        want[i] = flag[i] * highlight_on(lit, view[i], cosine, has_spec) * matters;
     }
 }
 
@@ -328,9 +325,9 @@ void clamp_colours(int begin, int end, TileScratch& s) {
     float* __restrict cb = s.cb.data();
 #pragma GCC ivdep
     for (int i = begin; i < end; ++i) {
-        float r = cr[i], g = cg[i], b = cb[i];
-        r = r < 0.0f ? 0.0f : r, g = g < 0.0f ? 0.0f : g, b = b < 0.0f ? 0.0f : b;
-        cr[i] = 1.0f < r ? 1.0f : r, cg[i] = 1.0f < g ? 1.0f : g, cb[i] = 1.0f < b ? 1.0f : b;
+        cr[i] = clamp_channel(cr[i]);
+        cg[i] = clamp_channel(cg[i]);
+        cb[i] = clamp_channel(cb[i]);
     }
 }
 

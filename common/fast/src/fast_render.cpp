@@ -214,8 +214,9 @@ struct TileScratch {
 
     void reserve(int tile_size, int lights) {
         // A batch holds shade_batch pixels and then up to a row more (shade_tile()).
-        const int width = shade_batch + tile_size;
-        const std::size_t tile = static_cast<std::size_t>(tile_size) * static_cast<std::size_t>(tile_size) + run_padding;
+        const int batch = shade_batch + tile_size;
+        const std::size_t tile =
+            static_cast<std::size_t>(tile_size) * static_cast<std::size_t>(tile_size) + run_padding;
         if (tile_depth.size() < tile) {
             for (auto* v : {&tile_depth, &tile_bx, &tile_by, &tile_bz}) v->resize(tile);
             tile_vis.resize(tile);
@@ -223,8 +224,8 @@ struct TileScratch {
             tile_lo.resize(static_cast<std::size_t>(tile_size));
             tile_hi.resize(static_cast<std::size_t>(tile_size));
         }
-        if (width + run_padding > capacity) {
-            capacity = width + run_padding;
+        if (batch + run_padding > capacity) {
+            capacity = batch + run_padding;
             const auto size = static_cast<std::size_t>(capacity);
             for (auto* v : {&at, &to, &id, &sub_at, &sub_to, &sub_id}) v->resize(size);
             for (auto* v : {&view, &flag, &want, &power}) v->resize(size);
@@ -703,12 +704,27 @@ struct TileView {
     /// to resolve but depth.
     Rgb8* rgb = nullptr;
     std::size_t rgb_stride = 0;
+    /// The visibility and weights are the frame's (kept for reshade()): past the end of the
+    /// tile's row lie the pixels of a tile another thread may be drawing.
+    bool shared = false;
 
     /// Where the weights of pixel (column x, row j) are, in bx, by and bz.
-    std::int32_t weights_at(int x, int j) const { return static_cast<std::int32_t>(static_cast<std::size_t>(j) * stride) + x; }
+    std::int32_t weights_at(int x, int j) const {
+        return static_cast<std::int32_t>(static_cast<std::size_t>(j) * stride) + x;
+    }
     /// Where its colour goes: in `rgb` when the tile writes the image itself, else in `color`.
     std::int32_t colour_at(int x, int j) const {
-        return static_cast<std::int32_t>(static_cast<std::size_t>(j) * (rgb ? rgb_stride : static_cast<std::size_t>(w))) + x;
+        const std::size_t row = rgb ? rgb_stride : static_cast<std::size_t>(w);
+        return static_cast<std::int32_t>(static_cast<std::size_t>(j) * row) + x;
+    }
+    /// The lanes a vector loop over `count` pixels from weights index `at` (weights_at())
+    /// runs: whole vectors (run_padding) where the buffers are the thread's own (padded for
+    /// them), and no further than the end of the tile's row where they are shared.
+    int vector_lanes(std::int32_t at, int count) const {
+        const int whole = (count + run_padding - 1) / run_padding * run_padding;
+        if (!shared) return whole;
+        const int column = at % static_cast<std::int32_t>(stride);
+        return std::min(whole, w - column);
     }
     /// Sets the colour at `to` (colour_at()), clamped to [0, 1] already.
     void put(std::int32_t to, const glm::vec3& c) const {
@@ -755,6 +771,20 @@ inline float highlight_may_matter(float bias, float rho, float off_r, float off_
     const float e = static_cast<float>((std::bit_cast<std::uint32_t>(m) >> 23) & 255u);
     const float limit = e < 254.5f ? e + bias : -std::numeric_limits<float>::infinity();
     return rho * (approx_log2(cosine) + log2_slack) < limit ? 0.0f : 1.0f;
+}
+
+/// 1 where a light's highlight is on at all (float factors, for the vector loops): the
+/// surface lit (n·l > 0), a view direction (`view` 1), a positive cosine, a specular term
+/// (`has_spec` 1).
+inline float highlight_on(bool lit, float view, float cosine, float has_spec) {
+    return (lit ? 1.0f : 0.0f) * view * (cosine > 0.0f ? 1.0f : 0.0f) * has_spec;
+}
+
+/// A colour channel as glm::clamp(c, 0, 1) leaves it: min(max(c, 0), 1), in glm's order of
+/// operands (a NaN stays a NaN), as selects the vector loops take.
+inline float clamp_channel(float c) {
+    c = c < 0.0f ? 0.0f : c;
+    return 1.0f < c ? 1.0f : c;
 }
 
 /// The `Math` of specular_term() for a power taken before: its "cosine" is cos^ρ itself
@@ -1234,7 +1264,7 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, const TileView& T
             // whole vectors (run_padding).
             if (end - i >= run_shortest && !textured) {
                 const auto first = static_cast<std::size_t>(at[i]);
-                const int lanes = (end - i + run_padding - 1) / run_padding * run_padding;
+                const int lanes = T.vector_lanes(at[i], end - i);
                 if (job.perspective)
                     interpolate_run<true>(P, N, T.bx + first, T.by + first, T.bz + first, lanes, s, i);
                 else
@@ -1253,12 +1283,12 @@ void shade_list_as(const ShadeJob& job, const ShadeObject& so, const TileView& T
             const glm::vec3 albedo =
                 textured ? sample(*so.texture, interpolate_uv(uv, bary), job.sampler) : glm::vec3(1.0f);
             if constexpr (Mode == ShadingMode::flat) {
-                T.put(to[i], glm::clamp(lit_with(chunk.faces[static_cast<std::size_t>(t.face)].lit, albedo), 0.0f, 1.0f));
+                const LitColor& face = chunk.faces[static_cast<std::size_t>(t.face)].lit;
+                T.put(to[i], glm::clamp(lit_with(face, albedo), 0.0f, 1.0f));
             } else if constexpr (Mode == ShadingMode::gouraud) {
-                T.put(to[i], glm::clamp(lit_with({interpolate({lit[0].specular, lit[1].specular, lit[2].specular}, bary),
-                                                    interpolate({lit[0].scaled, lit[1].scaled, lit[2].scaled}, bary)},
-                                                   albedo),
-                                          0.0f, 1.0f));
+                const LitColor blended{interpolate({lit[0].specular, lit[1].specular, lit[2].specular}, bary),
+                                       interpolate({lit[0].scaled, lit[1].scaled, lit[2].scaled}, bary)};
+                T.put(to[i], glm::clamp(lit_with(blended, albedo), 0.0f, 1.0f));
             } else {
                 const glm::vec3 p = interpolate({corner(P, 0), corner(P, 1), corner(P, 2)}, bary);
                 const glm::vec3 nrm = interpolate({corner(N, 0), corner(N, 1), corner(N, 2)}, bary);
@@ -1308,23 +1338,24 @@ void shade_list(const ShadeJob& job, const ShadeObject& so, const TileView& T, i
     // Flat and Gouraud light before the pixels (with the frame's Math there). The vector
     // loop takes exact square roots only; with fast ones Phong is illumination<FastMath>()
     // per pixel.
+    using enum ShadingMode;
     switch (job.mode) {
-        case ShadingMode::flat:
-            return shade_list_as<ShadingMode::flat, false, StandardMath>(job, so, T, n, at, to, ids, s, powf_calls);
-        case ShadingMode::gouraud:
-            return shade_list_as<ShadingMode::gouraud, false, StandardMath>(job, so, T, n, at, to, ids, s, powf_calls);
-        case ShadingMode::phong:
+        case flat:
+            return shade_list_as<flat, false, StandardMath>(job, so, T, n, at, to, ids, s, powf_calls);
+        case gouraud:
+            return shade_list_as<gouraud, false, StandardMath>(job, so, T, n, at, to, ids, s, powf_calls);
+        case phong:
             switch (job.math) {
                 case MathMode::exact:
                     if (job.specialise)
-                        return shade_list_as<ShadingMode::phong, true, StandardMath>(job, so, T, n, at, to, ids, s, powf_calls);
-                    return shade_list_as<ShadingMode::phong, false, StandardMath>(job, so, T, n, at, to, ids, s, powf_calls);
+                        return shade_list_as<phong, true, StandardMath>(job, so, T, n, at, to, ids, s, powf_calls);
+                    return shade_list_as<phong, false, StandardMath>(job, so, T, n, at, to, ids, s, powf_calls);
                 case MathMode::fast_pow:
                     if (job.specialise)
-                        return shade_list_as<ShadingMode::phong, true, FastPowMath>(job, so, T, n, at, to, ids, s, powf_calls);
-                    return shade_list_as<ShadingMode::phong, false, FastPowMath>(job, so, T, n, at, to, ids, s, powf_calls);
+                        return shade_list_as<phong, true, FastPowMath>(job, so, T, n, at, to, ids, s, powf_calls);
+                    return shade_list_as<phong, false, FastPowMath>(job, so, T, n, at, to, ids, s, powf_calls);
                 case MathMode::fast:
-                    return shade_list_as<ShadingMode::phong, false, FastMath>(job, so, T, n, at, to, ids, s, powf_calls);
+                    return shade_list_as<phong, false, FastMath>(job, so, T, n, at, to, ids, s, powf_calls);
             }
     }
 }
@@ -1380,6 +1411,7 @@ TileView tile_view(FastFrameData& F, TileScratch& s, int tile, Rgb8* direct = nu
         const std::size_t reach = static_cast<std::size_t>(v.y0) * static_cast<std::size_t>(F.tiles_x) + static_cast<std::size_t>(tx);
         v.lo = F.row_lo.data() + reach, v.hi = F.row_hi.data() + reach;
         v.reach_stride = static_cast<std::size_t>(F.tiles_x);
+        v.shared = true;
     } else {
         v.vis = s.tile_vis.data(), v.bx = s.tile_bx.data(), v.by = s.tile_by.data(), v.bz = s.tile_bz.data();
         v.stride = static_cast<std::size_t>(v.w);
@@ -1387,7 +1419,8 @@ TileView tile_view(FastFrameData& F, TileScratch& s, int tile, Rgb8* direct = nu
         v.reach_stride = 1;
     }
     if (direct) {
-        v.rgb = direct + static_cast<std::size_t>(v.y0) * static_cast<std::size_t>(F.width) + static_cast<std::size_t>(v.x0);
+        v.rgb = direct + static_cast<std::size_t>(v.y0) * static_cast<std::size_t>(F.width) +
+                static_cast<std::size_t>(v.x0);
         v.rgb_stride = static_cast<std::size_t>(F.width);
     }
     return v;
@@ -1573,8 +1606,8 @@ void split_by_thread_time(double wall_ms, const std::vector<double>& raster, con
 /// The side of a tile: FastOptions::tile_size, or the size measured best on this project's
 /// machine (docs/making_it_fast.md, section 5): 128, whose buffers (depth, visibility and
 /// weights: 20 bytes a pixel, 320 KiB; 12 more for float colours when a Framebuffer is drawn)
-/// stay in the core's 1 MiB L2 cache while the tile is scanned, shaded and written out; 64 where 128 would leave fewer than eight tiles
-/// a thread, too few to keep every thread busy.
+/// stay in the core's 1 MiB L2 cache while the tile is scanned, shaded and written out; 64
+/// where 128 would leave fewer than eight tiles a thread, too few to keep every thread busy.
 int choose_tile_size(const FastOptions& fast, int width, int height, int threads) {
     // A tile larger than the image is the image: its buffers are not sized past it.
     if (fast.tile_size > 0) return std::min(fast.tile_size, std::max(width, height));
@@ -1656,8 +1689,7 @@ void raster_tile(const FastFrameData& F, const TileView& T, TileScratch& s, bool
                     // where the buffers allow (the lanes past the span leave them as they are).
                     if (!have_planes) w = planes_of(t, chunk, F.bits, F.perspective), have_planes = true;
                     const glm::vec3 b0 = w.at(rx, ry);
-                    const int count = lb - la, whole = (count + run_padding - 1) / run_padding * run_padding;
-                    const int lanes = F.kept ? std::min(whole, T.w - la) : whole;
+                    const int count = lb - la, lanes = T.vector_lanes(T.weights_at(la, j), count);
                     depth_test_span(d + la, v + la, bxs + la, bys + la, bzs + la, count, lanes, k0, z0, t.zdx_f, id,
                                     b0, w.bdx);
                     return;
